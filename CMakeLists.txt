@@ -26,6 +26,7 @@ add_subdirectory(tyre_boundary)
 add_subdirectory(modal)
 add_subdirectory(postproc)
 add_subdirectory(vehicle)
+add_subdirectory(studies)
 add_subdirectory(app)
 
 if(CVM_BUILD_TESTS)

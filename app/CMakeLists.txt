@@ -6,7 +6,7 @@ endif()
 list(REMOVE_ITEM _app_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(cvm_app_core STATIC ${_app_sources})
 target_include_directories(cvm_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cvm_app_core PUBLIC cvm::bulk_parser cvm::superelements cvm::tyre_boundary cvm::modal cvm::postproc cvm::vehicle
+target_link_libraries(cvm_app_core PUBLIC cvm::bulk_parser cvm::superelements cvm::tyre_boundary cvm::modal cvm::postproc cvm::vehicle cvm::studies
                                           CLI11::CLI11 fmt::fmt PRIVATE cvm_options)
 target_compile_definitions(cvm_app_core PRIVATE CVM_VERSION="${PROJECT_VERSION}")
 add_library(cvm::app_core ALIAS cvm_app_core)

@@ -4,6 +4,7 @@ cvm_add_test_suite(modal DEPS cvm::modal)
 cvm_add_test_suite(postproc DEPS cvm::postproc)
 cvm_add_test_suite(tyre_boundary DEPS cvm::tyre_boundary cvm::app_core)
 cvm_add_test_suite(app DEPS cvm::bulk_parser cvm::app_core)
+cvm_add_test_suite(studies DEPS cvm::studies cvm::app_core)
 cvm_add_test_suite(vehicle DEPS cvm::vehicle nlohmann_json::nlohmann_json)
 # The component file tests damage .cvmse files through HDF5 itself.
 if(TARGET superelements_tests)

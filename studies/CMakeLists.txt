@@ -1,0 +1,3 @@
+# studies/: road and comfort spectra, sampling, study tables, Ipopt optimisation and model fitting
+# (issues 9, 10). The drivers that run solutions for a study live in app/ (they need the solvers).
+cvm_add_module(studies DEPS cvm::bulk_parser Eigen3::Eigen fmt::fmt)
