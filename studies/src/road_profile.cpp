@@ -2,6 +2,8 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -17,7 +19,7 @@ double unit_uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 
 
 void check_options(const ProfileOptions& o) {
   auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(name) + " must be > 0 (got " + std::to_string(v) + ")");
+    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(fmt::format("{} must be > 0 (got {:g})", name, v));
   };
   positive(o.length, "length");
   positive(o.dx, "dx");
@@ -26,8 +28,7 @@ void check_options(const ProfileOptions& o) {
   if (!(o.n_max > o.n_min)) throw std::invalid_argument("n_max must exceed n_min");
   if (o.length < 2.0 * o.dx) throw std::invalid_argument("length must be at least two samples (2 dx)");
   if (o.n_max > 0.5 / o.dx)
-    throw std::invalid_argument("n_max " + std::to_string(o.n_max) + " cycles/m is above the Nyquist 1/(2 dx) = " +
-                                std::to_string(0.5 / o.dx) + " of dx");
+    throw std::invalid_argument(fmt::format("n_max {:g} cycles/m is above the Nyquist 1/(2 dx) = {:g} cycles/m", o.n_max, 0.5 / o.dx));
   if (o.spacing == HarmonicSpacing::Periodic && o.n_max - o.n_min < 1.0 / o.length)
     throw std::invalid_argument("the band n_min..n_max is narrower than 1/length: no periodic harmonic in it");
   if (o.spacing == HarmonicSpacing::Logarithmic && o.harmonics == 0) throw std::invalid_argument("harmonics must be >= 1");
@@ -102,7 +103,7 @@ RoadProfile synthesise_profile(const std::function<double(double)>& psd, const P
   place_harmonics(psd, o, samples, p);
   for (std::size_t i = 0; i < p.n.size(); ++i)
     if (!(p.amplitude[i] >= 0.0) || !std::isfinite(p.amplitude[i]))
-      throw std::invalid_argument("road PSD is not finite and >= 0 at n = " + std::to_string(p.n[i]) + " cycles/m");
+      throw std::invalid_argument(fmt::format("road PSD is not finite and >= 0 at n = {:g} cycles/m", p.n[i]));
   std::mt19937_64 rng(o.seed);
   std::vector<double> phase(p.n.size());
   for (double& t : phase) t = 2.0 * std::numbers::pi * unit_uniform(rng);
@@ -115,7 +116,7 @@ RoadProfile synthesise_profile(const std::function<double(double)>& psd, const P
     std::vector<double> right(p.n.size());
     for (std::size_t i = 0; i < p.n.size(); ++i) {
       const double c = o.coherence(p.n[i]);
-      if (!(c >= 0.0 && c <= 1.0)) throw std::invalid_argument("coherence " + std::to_string(c) + " at n = " + std::to_string(p.n[i]) + " is outside [0, 1]");
+      if (!(c >= 0.0 && c <= 1.0)) throw std::invalid_argument(fmt::format("coherence {:g} at n = {:g} cycles/m is outside [0, 1]", c, p.n[i]));
       const double sign = unit_uniform(rng) < 0.5 ? -1.0 : 1.0;
       right[i] = phase[i] + sign * std::acos(c);
     }
