@@ -10,12 +10,18 @@ separate installation without them.
   campbell frequency against speed, one line per track, markers coloured by damping g, from
            <stem>_campbell.csv (track,speed,frequency_hz,damping_g,...); optional wheel-order line.
   roots    damping against frequency of <stem>_complex_roots.csv (SOL 107/110).
+  psd      log-log response PSD of chosen points from <stem>_psd.csv (subcase,grid,component,
+           quantity,frequency_hz,psd[,weighting,weighted_psd]), the ISO 2631 weighted PSD dashed
+           when present, RMS (trapezoid over the file's frequencies) in the legend.
+  profile  a `cvm road synth` profile (x_m,z_m[,z_right_m]) and its PSD check (class PSD and
+           Welch estimate, road_psd_check.csv), docs/road_comfort.md.
 
 Exit status 2 with a message naming the file and column for unusable input.
 """
 import argparse
 import csv
 import math
+import os
 import sys
 
 import matplotlib
@@ -220,6 +226,94 @@ def plot_roots(a):
     fig.savefig(a.out, dpi=a.dpi)
 
 
+def rms_of(f, s):
+    """sqrt(int S df) by the trapezoid, as cvm integrates its PSD tables (docs/road_comfort.md)."""
+    f, s = np.asarray(f), np.asarray(s)
+    return math.sqrt(float(np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(f)))) if f.size > 1 else 0.0
+
+
+def plot_psd(a):
+    point_col = ("grid", "point")
+    rows, header = read_csv(a.csv, ["component", point_col, "frequency_hz", "psd"])
+    point_col = next(c for c in point_col if c in header)
+    weighted = "weighted_psd" in header
+    quantities = sorted({r["quantity"] for r in rows}) if "quantity" in header else []
+    quantity = a.response or ("ACCELERATION" if "ACCELERATION" in quantities else (quantities[0] if quantities else None))
+    if quantity is not None and quantities and quantity not in quantities:
+        raise InputError(f"{a.csv}: no rows of quantity {quantity} (the file has {', '.join(quantities)})")
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    for comp in a.components:
+        pts = []
+        for line, r in enumerate(rows, start=2):
+            if int(float(r[point_col])) != a.point or int(float(r["component"])) != comp:
+                continue
+            if quantity is not None and "quantity" in header and r["quantity"] != quantity:
+                continue
+            if a.subcase is not None and "subcase" in header and int(float(r["subcase"])) != a.subcase:
+                continue
+            w = number(r, "weighted_psd", a.csv, line) if weighted and r.get("weighted_psd", "") != "" else math.nan
+            pts.append((number(r, "frequency_hz", a.csv, line), number(r, "psd", a.csv, line), w,
+                        r.get("weighting", "") if weighted else ""))
+        if not pts:
+            raise InputError(f"{a.csv}: no rows for {point_col} {a.point} component {comp}"
+                             + (f" quantity {quantity}" if quantity else ""))
+        pts.sort()
+        f = np.asarray([p[0] for p in pts])
+        s = np.asarray([p[1] for p in pts]) * a.scale
+        name = f"{point_col} {a.point} {COMPONENT_NAMES.get(comp, comp)}"
+        line_, = ax.loglog(f, np.where(s > 0, s, np.nan), label=f"{name}: RMS {rms_of(f, s):.4g} {a.rms_unit}")
+        ws = np.asarray([p[2] for p in pts]) * a.scale
+        if weighted and np.isfinite(ws).any():
+            ok = np.isfinite(ws)
+            label = pts[int(np.argmax(ok))][3] or "weighted"
+            ax.loglog(f[ok], np.where(ws[ok] > 0, ws[ok], np.nan), "--", color=line_.get_color(),
+                      label=f"{name} {label}: weighted RMS {rms_of(f[ok], ws[ok]):.4g} {a.rms_unit}")
+    lo, hi = a.band
+    shade((ax,), lo, hi, f"{lo:g}-{hi:g} Hz band")
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel(f"PSD of {(quantity or 'response').lower()} [{a.unit}]")
+    ax.set_title(a.title or f"response PSD at {point_col} {a.point}" + (f", subcase {a.subcase}" if a.subcase else ""))
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    fig.tight_layout()
+    fig.savefig(a.out, dpi=a.dpi)
+
+
+def plot_profile(a):
+    rows, header = read_csv(a.csv, ["x_m", "z_m"])
+    check_path = a.check or os.path.join(os.path.dirname(a.csv) or ".", "road_psd_check.csv")
+    crow, cheader = read_csv(check_path, ["spatial_frequency_cpm", "class_psd_m3", "welch_psd_m3"])
+    fig, (ax_z, ax_p) = plt.subplots(2, 1, figsize=(8, 7.5))
+    x = np.asarray([number(r, "x_m", a.csv, i) for i, r in enumerate(rows, start=2)])
+    keep = (x >= a.x_range[0]) & (x <= a.x_range[1])
+    for col, label in (("z_m", "left track"), ("z_right_m", "right track")):
+        if col in header:
+            z = np.asarray([number(r, col, a.csv, i) for i, r in enumerate(rows, start=2)])
+            ax_z.plot(x[keep], 1e3 * z[keep], label=f"{label} (RMS {1e3 * float(np.std(z)):.3g} mm)", linewidth=0.8)
+    ax_z.set_xlabel("distance x [m]")
+    ax_z.set_ylabel("elevation z [mm]")
+    ax_z.set_title(a.title or "synthesised road profile")
+    temporal = "frequency_hz" in cheader and not a.spatial
+    cols = (("frequency_hz", "welch_psd_m2_per_hz", "class_psd_m2_per_hz") if temporal
+            else ("spatial_frequency_cpm", "welch_psd_m3", "class_psd_m3"))
+    data = np.asarray([[number(r, c, check_path, i) for c in cols] for i, r in enumerate(crow, start=2)])
+    ax_p.loglog(data[:, 0], data[:, 1], label="Welch estimate of the profile", linewidth=0.8)
+    ax_p.loglog(data[:, 0], data[:, 2], "k--", label="PSD the profile was built from")
+    if temporal:
+        lo, hi = a.band
+        shade((ax_p,), lo, hi, f"{lo:g}-{hi:g} Hz band")
+        ax_p.set_xlabel("frequency f = n V [Hz]")
+        ax_p.set_ylabel("G_z [m^2/Hz]")
+    else:  # synthesised without --speed: no frequency in Hz, so no band to shade
+        ax_p.set_xlabel("spatial frequency n [cycles/m]")
+        ax_p.set_ylabel("G_d [m^3]")
+    for ax in (ax_z, ax_p):
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(loc="best", fontsize="small")
+    fig.tight_layout()
+    fig.savefig(a.out, dpi=a.dpi)
+
+
 def parse(argv):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="kind", required=True)
@@ -255,6 +349,24 @@ def parse(argv):
     camp.add_argument("--max-frequency", type=float, help="leave out tracks that start above this (Hz)")
     roots = sub.add_parser("roots", parents=[common], help="complex roots: damping against frequency")
     roots.add_argument("csv", help="<stem>_complex_roots.csv")
+    psd = sub.add_parser("psd", parents=[common], help="response PSD, weighted dashed, RMS in the legend")
+    psd.add_argument("csv", help="<stem>_psd.csv")
+    psd.add_argument("--point", type=int, required=True, help="grid (or point) id")
+    psd.add_argument("--components", type=lambda s: [int(c) for c in s.split(",")], default=[3],
+                     help="comma-separated components 1-6; default 3")
+    psd.add_argument("--subcase", type=int)
+    psd.add_argument("--response", help="quantity column value to plot (default ACCELERATION when present)")
+    psd.add_argument("--scale", type=float, default=1.0, help="factor on the PSD values")
+    psd.add_argument("--unit", default="(m/s^2)^2/Hz", help="PSD unit on the axis")
+    psd.add_argument("--rms-unit", default="m/s^2", help="unit of the RMS in the legend")
+    psd.set_defaults(band=[0.5, 30.0])
+    prof = sub.add_parser("profile", parents=[common], help="road profile and its PSD check")
+    prof.add_argument("csv", help="road_profile.csv of cvm road synth")
+    prof.add_argument("--check", help="road_psd_check.csv (default: next to the profile)")
+    prof.add_argument("--x-range", nargs=2, type=float, default=[0.0, 200.0], metavar=("X0", "X1"),
+                      help="distance window of the profile panel in m (default 0 200)")
+    prof.add_argument("--spatial", action="store_true", help="PSD panel in spatial frequency even with a speed")
+    prof.set_defaults(band=[0.5, 30.0])
     a = p.parse_args(argv)
     if a.kind == "frf" and (a.csv is None) == (a.speed_csv is None):
         p.error("frf: give either a frequency CSV or --speed-csv")
@@ -266,7 +378,8 @@ def parse(argv):
 def main(argv):
     a = parse(argv)
     try:
-        {"frf": plot_frf, "campbell": plot_campbell, "roots": plot_roots}[a.kind](a)
+        {"frf": plot_frf, "campbell": plot_campbell, "roots": plot_roots, "psd": plot_psd,
+         "profile": plot_profile}[a.kind](a)
     except InputError as e:
         print(f"plot_results.py: error: {e}", file=sys.stderr)
         return 2

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """ctest plot_results: scripts/plot_results.py on CSVs made here (a 1-DOF FRF in closed form, a
 Campbell table, complex roots) and on the <stem>_frf.csv of a cvm SOL 108 run of the 3-mass chain
-(tests/app/sol108_run_test.cpp); each PNG must exist, be non-trivial (size, drawn pixels) and show
+(tests/app/sol108_run_test.cpp), a response PSD with its weighted column, a road profile with its
+PSD check, and (with cvm) a `cvm road synth` profile; each PNG must exist, be non-trivial (size, drawn pixels) and show
 the shaded 6-9 Hz band. Exit 77 (skipped) when Debian's matplotlib is not importable.
 Usage: plot_results_test.py SOURCE_DIR WORK_DIR [CVM_BINARY]"""
 import math
@@ -104,6 +105,48 @@ for k, (f, g) in enumerate([(1.5, 0.04), (7.4, 0.12), (8.8, 0.2), (12.0, 0.35)],
 rp = write("oneDof_complex_roots.csv", "\n".join(roots) + "\n")
 check_png("roots.png", run("roots", rp, "-o", os.path.join(WORK, "roots.png")), curve=False)
 
+# A response PSD CSV as cvm writes it: base acceleration of a 1-DOF isolator (f_n = 1.2 Hz,
+# zeta = 0.3) on a white 1e-3 (m/s^2)^2/Hz input, plus its W_k-weighted column.
+def wk(f):  # ISO 2631-1 Annex A W_k (band limiting, a-v transition, upward step), |W(f)|
+    p = 2j * math.pi * f
+    w = lambda x: 2 * math.pi * x
+    q = 1 / math.sqrt(2)
+    hh = 1 / (1 + w(0.4) / (q * p) + (w(0.4) / p) ** 2)
+    hl = 1 / (1 + p / (q * w(100)) + (p / w(100)) ** 2)
+    ht = (1 + p / w(12.5)) / (1 + p / (0.63 * w(12.5)) + (p / w(12.5)) ** 2)
+    hs = (1 + p / (0.91 * w(2.37)) + (p / w(2.37)) ** 2) / (1 + p / (0.91 * w(3.35)) + (p / w(3.35)) ** 2) * (2.37 / 3.35) ** 2
+    return abs(hh * hl * ht * hs)
+
+
+psd = ["subcase,grid,component,quantity,frequency_hz,psd,weighting,weighted_psd"]
+for i in range(1, 301):
+    f = 0.1 * i
+    r = f / 1.2
+    t = abs(complex(1, 0.6 * r) / complex(1 - r * r, 0.6 * r)) ** 2
+    for q, s in (("ACCELERATION", 1e-3 * t), ("DISPLACEMENT", 1e-3 * t / (2 * math.pi * f) ** 4)):
+        psd.append(f"1,9001,3,{q},{f},{s},Wk,{s * wk(f) ** 2}")
+        psd.append(f"1,9001,1,{q},{f},{0.5 * s},Wd,{0.5 * s * 0.9}")
+pp = write("seat_psd.csv", "\n".join(psd) + "\n")
+check_png("psd.png", run("psd", pp, "--point", "9001", "--components", "3,1", "-o", os.path.join(WORK, "psd.png")))
+plain = write("seat_psd_plain.csv", "\n".join(",".join(l.split(",")[:6]) for l in psd) + "\n")
+check_png("psd_plain.png", run("psd", plain, "--point", "9001", "-o", os.path.join(WORK, "psd_plain.png")))
+r = run("psd", pp, "--point", "9001", "--response", "VELOCITY", "-o", os.path.join(WORK, "x.png"))
+check(r.returncode == 2 and "VELOCITY" in r.stderr, f"psd: unknown quantity named: {r.stderr.strip()}")
+
+# A road profile pair as cvm road synth writes it (a few harmonics, PSD check rows by hand).
+V = 80 / 3.6
+prof = ["x_m,z_m,z_right_m"] + [f"{0.1 * k},{0.005 * math.sin(0.2 * k) + 0.002 * math.sin(0.05 * k)},"
+                                f"{0.004 * math.sin(0.2 * k + 1)}" for k in range(4000)]
+pf = write("road_profile.csv", "\n".join(prof) + "\n")
+chk = ["spatial_frequency_cpm,class_psd_m3,welch_psd_m3,frequency_hz,class_psd_m2_per_hz,welch_psd_m2_per_hz"]
+for i in range(1, 400):
+    n = 0.011 * 1.02 ** i
+    g = 64e-6 * (n / 0.1) ** -2
+    e = g * (1 + 0.1 * math.sin(3 * i))
+    chk.append(f"{n},{g},{e},{n * V},{g / V},{e / V}")
+write("road_psd_check.csv", "\n".join(chk) + "\n")
+check_png("profile.png", run("profile", pf, "-o", os.path.join(WORK, "profile.png")))
+
 bad = write("bad_campbell.csv", "track,speed,freq\n1,60,2.0\n")
 r = run("campbell", bad, "-o", os.path.join(WORK, "bad.png"))
 check(r.returncode == 2 and "bad_campbell.csv" in r.stderr and "frequency_hz" in r.stderr,
@@ -120,6 +163,12 @@ if CVM:  # the chain of modal_vs_direct_3dof.md, solved by cvm, point 3 (scalar 
     check(r.returncode == 0, f"cvm run chain.bdf: exit {r.returncode} {r.stderr.strip()[:300]}")
     check_png("chain.png", run("frf", os.path.join(out, "chain_frf.csv"), "--point", "3", "--components", "0",
                                "--band", "4", "7", "--unit", "m/N", "-o", os.path.join(WORK, "chain.png")))
+
+    road = os.path.join(WORK, "road_out")
+    r = subprocess.run([CVM, "road", "synth", "--class", "B", "--length", "3276.8", "--dx", "0.1", "--speed", "80",
+                        "--seed", "1", "-o", road], capture_output=True, text=True)
+    check(r.returncode == 0, f"cvm road synth: exit {r.returncode} {r.stderr.strip()[:300]}")
+    check_png("road.png", run("profile", os.path.join(road, "road_profile.csv"), "-o", os.path.join(WORK, "road.png")))
 
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
