@@ -42,3 +42,6 @@ if(NOT CvmArpack_LIBRARY)
 endif()
 add_library(CvmArpack::arpack INTERFACE IMPORTED)
 set_target_properties(CvmArpack::arpack PROPERTIES INTERFACE_LINK_LIBRARIES "${CvmArpack_LIBRARY}")
+# Ipopt 3.11 (coinor-libipopt-dev): interior-point NLP solver for `cvm study optimize` and `cvm fit`
+# (issue 9, docs/fit.md). Debian ships its pkg-config file; linked privately to the studies module.
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
