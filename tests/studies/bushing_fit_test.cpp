@@ -127,6 +127,23 @@ TEST(BushingFit, TablesWithSeveralAmplitudesAreFittedPerAmplitude) {
   expect_recovered(cvm::studies::fit_bushing(m, groups[1]).parameters, large, 1e-6);
 }
 
+TEST(BushingFit, WeightsColumnSelectsTheRowsThatCount) {
+  // Rows of two different Kelvin-Voigt bushings; weight 0 on the second set leaves the first
+  // (weighted least squares, seed 003 Eq. (6)).
+  const BushingModel m{};
+  const std::vector<double> a{3e5, 200.0}, b{1e5, 900.0};
+  const auto f = frequencies(1, 50, 10);
+  std::string csv = "frequency_hz,amplitude,stiffness,loss_angle_deg,w\n";
+  for (const auto& [p, w] : {std::pair{a, 1.0}, std::pair{b, 0.0}}) {
+    std::istringstream lines(table_csv(m, p, f, 1.0));
+    for (std::string line; std::getline(lines, line);) csv += line + fmt::format(",{}\n", w);
+  }
+  std::istringstream in(csv);
+  const auto rows = cvm::studies::read_stiffness_table(in, "weighted.csv", "w");
+  ASSERT_EQ(rows.size(), 20u);
+  expect_recovered(cvm::studies::fit_bushing(m, rows).parameters, a, 1e-6);
+}
+
 void expect_table_error(const std::string& csv, const std::string& message) {
   try {
     read(csv);

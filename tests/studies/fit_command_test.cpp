@@ -6,6 +6,7 @@
 #include <complex>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <random>
 
 #include "../app/cvm_run_fixture.hpp"
 #include "cvm/studies/bushing_model.hpp"
@@ -15,12 +16,16 @@ namespace CVM_TEST_NS {
 using Fit = cvm::test::CvmRunFixture;
 
 // Rows "f,amplitude,|K|,loss angle" of a kv+maxwell:1 bushing at 16 log-spaced 1..100 Hz points.
-std::string rows(const std::vector<double>& p, double amplitude) {
+// With noise > 0, each K* is multiplied by 1 + noise (g1 + i g2)/sqrt 2 (seeded normal g).
+std::string rows(const std::vector<double>& p, double amplitude, double noise = 0) {
   const cvm::studies::BushingModel m{1};
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
   std::string csv;
   for (int i = 0; i < 16; ++i) {
     const double f = std::pow(100.0, i / 15.0);
-    const auto k = cvm::studies::bushing_stiffness(m, p, 2 * std::numbers::pi * f);
+    auto k = cvm::studies::bushing_stiffness(m, p, 2 * std::numbers::pi * f);
+    if (noise > 0) k *= 1.0 + noise * std::complex<double>(g(rng), g(rng)) / std::sqrt(2.0);
     csv += fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}\n", f, amplitude, std::abs(k), std::arg(k) * 180 / std::numbers::pi);
   }
   return csv;
@@ -53,6 +58,18 @@ TEST_F(Fit, RecoversOneParameterSetPerAmplitude) {
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir_ / "deck")) ++files;
   EXPECT_EQ(files, 1u);
+}
+
+TEST_F(Fit, NoisyTableReportsItsRmsError) {
+  deck("noisy.csv", kHeader + rows({2e5, 100.0, 1e5, 1e5 / 60.0}, 0.5, 0.02));
+  const auto r = cvm("fit noisy.csv --model kv+maxwell:1 -o ../fit");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("rms error "), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(cvm::test::slurp(dir_ / "fit" / "noisy_fit.json"));
+  const double rms = j["fits"][0]["rms_error"];
+  // 2 % complex noise on 32 values, 4 parameters fitted: about 0.02 sqrt(28/32) = 0.019.
+  EXPECT_GT(rms, 0.012);
+  EXPECT_LT(rms, 0.026);
 }
 
 TEST_F(Fit, MalformedTablesExitNonZeroNamingFileAndLine) {
