@@ -123,6 +123,14 @@ double relative_rms_error(const BushingModel& model, const Vector& parameters, c
   return std::sqrt(sum / w);
 }
 
+double fit_objective(const BushingModel& model, const std::vector<StiffnessPoint>& rows, const Vector& q) {
+  return LeastSquares{model, &rows, total_weight(rows)}.objective(q);
+}
+
+Vector fit_objective_gradient(const BushingModel& model, const std::vector<StiffnessPoint>& rows, const Vector& q) {
+  return LeastSquares{model, &rows, total_weight(rows)}.gradient(q);
+}
+
 BushingFit fit_bushing(const BushingModel& model, const std::vector<StiffnessPoint>& rows,
                        const BushingFitOptions& options) {
   const std::size_t n = model.parameter_count();

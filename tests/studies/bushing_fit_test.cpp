@@ -81,6 +81,25 @@ TEST(BushingModel, AnalyticGradientMatchesCentralDifferences) {
   EXPECT_NEAR(kinf.real(), 2e5 + 8e4 + 1.2e5, 1e-2);
 }
 
+TEST(BushingFit, ObjectiveGradientMatchesCentralDifferences) {
+  // Away from the optimum (a noisy table, parameters off by tens of %), in log-parameters.
+  const BushingModel m{2};
+  const auto rows = read(kHeader + table_csv(m, kTwoBranches, frequencies(0.5, 200, 25), 1.0, 0.05, 11));
+  std::vector<double> q;
+  const double factors[] = {1.3, 0.6, 0.8, 1.5, 1.2, 0.7};
+  for (std::size_t i = 0; i < kTwoBranches.size(); ++i) q.push_back(std::log(kTwoBranches[i] * factors[i]));
+  const auto analytic = cvm::studies::fit_objective_gradient(m, rows, q);
+  const auto fd = cvm::studies::central_difference_gradient(
+      [&](const std::vector<double>& x) { return cvm::studies::fit_objective(m, rows, x); }, q);
+  for (std::size_t i = 0; i < q.size(); ++i)
+    EXPECT_NEAR(fd[i], analytic[i], 1e-5 * std::abs(analytic[i])) << "parameter " << i;
+  // rms^2 / 2 is the objective.
+  std::vector<double> p;
+  for (double v : q) p.push_back(std::exp(v));
+  EXPECT_NEAR(cvm::studies::fit_objective(m, rows, q), 0.5 * std::pow(cvm::studies::relative_rms_error(m, p, rows), 2),
+              1e-14);
+}
+
 TEST(BushingFit, KelvinVoigtIsRecoveredFromASyntheticTable) {
   const BushingModel m = cvm::studies::parse_bushing_model("kv");
   const std::vector<double> truth{3.5e5, 420.0};

@@ -103,6 +103,14 @@ TEST(Nlp, AnalyticGradientMatchesCentralDifferences) {
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(fd[i], analytic[i], 1e-5 * std::abs(analytic[i])) << i;
 }
 
+TEST(Optimize, ResponseJacobianMatchesCentralDifferences) {
+  const auto p = circle_problem(true);
+  const Vector x{0.7, -1.9};
+  const Vector analytic = p.response_jacobian(x), fd = cvm::studies::central_difference_jacobian(p.evaluate, x);
+  ASSERT_EQ(fd.size(), analytic.size());
+  for (std::size_t i = 0; i < fd.size(); ++i) EXPECT_NEAR(fd[i], analytic[i], 1e-5 * std::abs(analytic[i])) << i;
+}
+
 TEST(Nlp, CallbackErrorsReachTheCaller) {
   auto p = circle_problem(true);
   p.evaluate = [](const Vector&) -> Vector { throw std::runtime_error("variant 3: singular stiffness"); };

@@ -40,6 +40,12 @@ std::vector<std::vector<StiffnessPoint>> split_by_amplitude(const std::vector<St
 double relative_rms_error(const BushingModel& model, const std::vector<double>& parameters,
                           const std::vector<StiffnessPoint>& rows);
 
+// The least-squares objective Ipopt minimises, f(q) = rms^2 / 2 over q = ln p, and its analytic
+// gradient (bushing_fit.cpp); public so tests can check the gradient against finite differences.
+double fit_objective(const BushingModel& model, const std::vector<StiffnessPoint>& rows, const Vector& log_parameters);
+Vector fit_objective_gradient(const BushingModel& model, const std::vector<StiffnessPoint>& rows,
+                              const Vector& log_parameters);
+
 struct BushingFitOptions {
   int max_iterations = 300;
   double tolerance = 1e-14;  // Ipopt tol on the least-squares objective (1/2) rms^2
