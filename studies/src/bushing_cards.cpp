@@ -36,8 +36,8 @@ void write_large_card(std::ostream& out, const std::string& name, std::vector<st
 
 // One logical line of a flagged card, fields 2..9: `first` (the PID, or blank on a
 // continuation), the flag, then `value` in direction `component` (1..6) and blanks elsewhere.
-std::vector<std::string> flagged_line(const std::string& first, const std::string& flag, int component,
-                                      const std::string& value) {
+std::vector<std::string> flagged_line(const std::string& first, const std::string& flag,
+                                      int component, const std::string& value) {
   std::vector<std::string> f{first, flag, "", "", "", "", "", ""};
   f[1 + static_cast<std::size_t>(component)] = value;
   return f;
@@ -47,7 +47,8 @@ void append(std::vector<std::string>& to, const std::vector<std::string>& from) 
   to.insert(to.end(), from.begin(), from.end());
 }
 
-void write_tabled1(std::ostream& out, int id, const std::vector<double>& x, const std::vector<double>& y) {
+void write_tabled1(std::ostream& out, int id, const std::vector<double>& x,
+                   const std::vector<double>& y) {
   std::vector<std::string> f{std::to_string(id), "LINEAR", "LINEAR", "", "", "", "", ""};
   for (std::size_t i = 0; i < x.size(); ++i) {
     f.push_back(real(x[i]));
@@ -61,23 +62,30 @@ void write_tabled1(std::ostream& out, int id, const std::vector<double>& x, cons
 
 void write_fit_bdf(std::ostream& out, const FitReport& report, const FitCardOptions& options) {
   if (options.component < 1 || options.component > 6)
-    throw std::invalid_argument(fmt::format("component {} is not a PBUSH direction 1..6", options.component));
-  out << fmt::format("$ cvm fit {} --model {}: PBUSH at the reference frequency, PBUSHT with TABLED1\n",
-                     report.table, report.model.name());
-  out << fmt::format("$ K(f) = Re K*, B(f) = Im K* / (2 pi f) in direction {} (docs/fit.md)\n", options.component);
+    throw std::invalid_argument(
+        fmt::format("component {} is not a PBUSH direction 1..6", options.component));
+  out << fmt::format(
+      "$ cvm fit {} --model {}: PBUSH at the reference frequency, PBUSHT with TABLED1\n",
+      report.table, report.model.name());
+  out << fmt::format("$ K(f) = Re K*, B(f) = Im K* / (2 pi f) in direction {} (docs/fit.md)\n",
+                     options.component);
   for (std::size_t a = 0; a < report.fits.size(); ++a) {
     const BushingFit& fit = report.fits[a];
     const auto& rows = report.groups[a];
     const int pid = options.property_id + static_cast<int>(a);
     const int tk = options.table_id + 2 * static_cast<int>(a), tb = tk + 1;
     const double f_ref = reference_frequency(rows, options);
-    const auto k_ref = bushing_stiffness(report.model, fit.parameters, 2 * std::numbers::pi * f_ref);
-    out << fmt::format("$ amplitude {:.10g}: rms error {:.4e}, Ipopt {}, reference {:.6g} Hz\n", fit.amplitude,
-                       fit.rms_error, fit.status, f_ref);
-    std::vector<std::string> pbush = flagged_line(std::to_string(pid), "K", options.component, real(k_ref.real()));
-    append(pbush, flagged_line("", "B", options.component, real(k_ref.imag() / (2 * std::numbers::pi * f_ref))));
+    const auto k_ref =
+        bushing_stiffness(report.model, fit.parameters, 2 * std::numbers::pi * f_ref);
+    out << fmt::format("$ amplitude {:.10g}: rms error {:.4e}, Ipopt {}, reference {:.6g} Hz\n",
+                       fit.amplitude, fit.rms_error, fit.status, f_ref);
+    std::vector<std::string> pbush =
+        flagged_line(std::to_string(pid), "K", options.component, real(k_ref.real()));
+    append(pbush, flagged_line("", "B", options.component,
+                               real(k_ref.imag() / (2 * std::numbers::pi * f_ref))));
     write_large_card(out, "PBUSH", pbush);
-    std::vector<std::string> pbusht = flagged_line(std::to_string(pid), "K", options.component, std::to_string(tk));
+    std::vector<std::string> pbusht =
+        flagged_line(std::to_string(pid), "K", options.component, std::to_string(tk));
     append(pbusht, flagged_line("", "B", options.component, std::to_string(tb)));
     write_large_card(out, "PBUSHT", pbusht);
 

@@ -5,13 +5,13 @@
 //   dr_j/dq_k = s_j p_k dK/dp_k (bushing_model.hpp),
 // and Ipopt gets the Gauss-Newton Hessian sum Re(conj(dr_j/dq_k) dr_j/dq_l), exact at a zero
 // residual, so a noise-free table converges quadratically to the generating parameters.
+#include "cvm/studies/bushing_fit.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
-#include "cvm/studies/bushing_fit.hpp"
 
 namespace cvm::studies {
 
@@ -39,16 +39,20 @@ struct LeastSquares {
     std::transform(q.begin(), q.end(), p.begin(), [](double v) { return std::exp(v); });
     return p;
   }
-  double scale(const StiffnessPoint& r) const { return std::sqrt(r.weight / weight_sum) / r.stiffness; }
+  double scale(const StiffnessPoint& r) const {
+    return std::sqrt(r.weight / weight_sum) / r.stiffness;
+  }
 
   double objective(const Vector& q) const {
     const Vector p = physical(q);
     double f = 0;
-    for (const StiffnessPoint& r : *rows) f += std::norm(scale(r) * (bushing_stiffness(model, p, omega(r)) - r.complex_stiffness()));
+    for (const StiffnessPoint& r : *rows)
+      f += std::norm(scale(r) * (bushing_stiffness(model, p, omega(r)) - r.complex_stiffness()));
     return 0.5 * f;
   }
   // Residuals and their q-derivatives (n per row) of one row.
-  void row(const Vector& p, const StiffnessPoint& r, Complex& res, std::vector<Complex>& dres) const {
+  void row(const Vector& p, const StiffnessPoint& r, Complex& res,
+           std::vector<Complex>& dres) const {
     const double s = scale(r);
     res = s * (bushing_stiffness(model, p, omega(r)) - r.complex_stiffness());
     dres = bushing_stiffness_gradient(model, p, omega(r));
@@ -74,7 +78,8 @@ struct LeastSquares {
     for (const StiffnessPoint& r : *rows) {
       row(p, r, res, dres);
       for (std::size_t a = 0; a < n; ++a)
-        for (std::size_t b = 0; b <= a; ++b) h[a * n + b] += sigma * (std::conj(dres[a]) * dres[b]).real();
+        for (std::size_t b = 0; b <= a; ++b)
+          h[a * n + b] += sigma * (std::conj(dres[a]) * dres[b]).real();
     }
     return h;
   }
@@ -84,10 +89,11 @@ struct LeastSquares {
 // highest frequency, and the Maxwell branches sharing the rise of the storage stiffness with
 // corner frequencies k_i/c_i spread log-evenly over the measured band, offset by `shift` (0..1)
 // of one spacing between starts.
-Vector start_point(const BushingModel& model, const std::vector<StiffnessPoint>& rows, double shift) {
-  const auto [lo, hi] = std::minmax_element(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
-    return a.frequency_hz < b.frequency_hz;
-  });
+Vector start_point(const BushingModel& model, const std::vector<StiffnessPoint>& rows,
+                   double shift) {
+  const auto [lo, hi] = std::minmax_element(
+      rows.begin(), rows.end(),
+      [](const auto& a, const auto& b) { return a.frequency_hz < b.frequency_hz; });
   const Complex k_lo = lo->complex_stiffness(), k_hi = hi->complex_stiffness();
   const double w_lo = omega(*lo), w_hi = std::max(omega(*hi), 1.001 * w_lo);
   const int n = model.maxwell_branches;
@@ -107,27 +113,34 @@ Vector start_point(const BushingModel& model, const std::vector<StiffnessPoint>&
 // Branches by ascending time constant c_i/k_i (they are interchangeable in K*).
 void sort_branches(const BushingModel& model, Vector& p) {
   std::vector<std::pair<double, double>> branches;
-  for (int b = 0; b < model.maxwell_branches; ++b) branches.emplace_back(p[2 + 2 * b], p[3 + 2 * b]);
+  for (int b = 0; b < model.maxwell_branches; ++b)
+    branches.emplace_back(p[2 + 2 * b], p[3 + 2 * b]);
   std::sort(branches.begin(), branches.end(),
             [](const auto& a, const auto& b) { return a.second / a.first < b.second / b.first; });
-  for (int b = 0; b < model.maxwell_branches; ++b) std::tie(p[2 + 2 * b], p[3 + 2 * b]) = branches[b];
+  for (int b = 0; b < model.maxwell_branches; ++b)
+    std::tie(p[2 + 2 * b], p[3 + 2 * b]) = branches[b];
 }
 
 }  // namespace
 
-double relative_rms_error(const BushingModel& model, const Vector& parameters, const std::vector<StiffnessPoint>& rows) {
+double relative_rms_error(const BushingModel& model, const Vector& parameters,
+                          const std::vector<StiffnessPoint>& rows) {
   const double w = total_weight(rows);
   double sum = 0;
   for (const StiffnessPoint& r : rows)
-    sum += r.weight * std::norm((bushing_stiffness(model, parameters, omega(r)) - r.complex_stiffness()) / r.stiffness);
+    sum += r.weight *
+           std::norm((bushing_stiffness(model, parameters, omega(r)) - r.complex_stiffness()) /
+                     r.stiffness);
   return std::sqrt(sum / w);
 }
 
-double fit_objective(const BushingModel& model, const std::vector<StiffnessPoint>& rows, const Vector& q) {
+double fit_objective(const BushingModel& model, const std::vector<StiffnessPoint>& rows,
+                     const Vector& q) {
   return LeastSquares{model, &rows, total_weight(rows)}.objective(q);
 }
 
-Vector fit_objective_gradient(const BushingModel& model, const std::vector<StiffnessPoint>& rows, const Vector& q) {
+Vector fit_objective_gradient(const BushingModel& model, const std::vector<StiffnessPoint>& rows,
+                              const Vector& q) {
   return LeastSquares{model, &rows, total_weight(rows)}.gradient(q);
 }
 
@@ -135,8 +148,9 @@ BushingFit fit_bushing(const BushingModel& model, const std::vector<StiffnessPoi
                        const BushingFitOptions& options) {
   const std::size_t n = model.parameter_count();
   if (2 * rows.size() < n)
-    throw std::invalid_argument(fmt::format("{} has {} parameters but the table gives {} values ({} rows)", model.name(),
-                                            n, 2 * rows.size(), rows.size()));
+    throw std::invalid_argument(
+        fmt::format("{} has {} parameters but the table gives {} values ({} rows)", model.name(), n,
+                    2 * rows.size(), rows.size()));
   const double weight_sum = total_weight(rows);
   if (!(weight_sum > 0)) throw std::invalid_argument("all weights are zero");
   const LeastSquares ls{model, &rows, weight_sum};
@@ -145,8 +159,9 @@ BushingFit fit_bushing(const BushingModel& model, const std::vector<StiffnessPoi
   best.model = model;
   best.amplitude = rows.front().amplitude;
   best.rms_error = kInfinity;
-  const std::vector<double> shifts = model.maxwell_branches == 0 ? std::vector<double>{0.5}
-                                                                 : std::vector<double>{0.5, 0.2, 0.8, 0.35, 0.65};
+  const std::vector<double> shifts = model.maxwell_branches == 0
+                                         ? std::vector<double>{0.5}
+                                         : std::vector<double>{0.5, 0.2, 0.8, 0.35, 0.65};
   for (const double shift : shifts) {
     NlpProblem nlp;
     for (const double v : start_point(model, rows, shift)) {
@@ -158,7 +173,9 @@ BushingFit fit_bushing(const BushingModel& model, const std::vector<StiffnessPoi
     }
     nlp.objective = [&ls](const Vector& q) { return ls.objective(q); };
     nlp.gradient = [&ls](const Vector& q) { return ls.gradient(q); };
-    nlp.hessian = [&ls](const Vector& q, double sigma, const Vector&) { return ls.gauss_newton(q, sigma); };
+    nlp.hessian = [&ls](const Vector& q, double sigma, const Vector&) {
+      return ls.gauss_newton(q, sigma);
+    };
     const NlpResult r = solve_nlp(nlp, {options.max_iterations, options.tolerance, 0});
     ++best.starts;
     Vector p = ls.physical(r.x);

@@ -32,10 +32,12 @@ BushingModel parse_bushing_model(const std::string& text) {
     const auto [end, ec] = std::from_chars(first, last, n);
     if (ec == std::errc() && end == last && n >= 1 && n <= 8) return {n};
   }
-  throw std::invalid_argument(fmt::format("unknown bushing model '{}': expected kv or kv+maxwell:N with N = 1..8", text));
+  throw std::invalid_argument(
+      fmt::format("unknown bushing model '{}': expected kv or kv+maxwell:N with N = 1..8", text));
 }
 
-std::complex<double> bushing_stiffness(const BushingModel& model, const std::vector<double>& p, double omega) {
+std::complex<double> bushing_stiffness(const BushingModel& model, const std::vector<double>& p,
+                                       double omega) {
   check_size(model, p);
   const std::complex<double> iw(0.0, omega);
   std::complex<double> k = p[0] + iw * p[1];
@@ -46,7 +48,8 @@ std::complex<double> bushing_stiffness(const BushingModel& model, const std::vec
   return k;
 }
 
-std::vector<std::complex<double>> bushing_stiffness_gradient(const BushingModel& model, const std::vector<double>& p,
+std::vector<std::complex<double>> bushing_stiffness_gradient(const BushingModel& model,
+                                                             const std::vector<double>& p,
                                                              double omega) {
   check_size(model, p);
   const std::complex<double> iw(0.0, omega);

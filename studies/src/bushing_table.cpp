@@ -28,7 +28,8 @@ std::vector<std::string> split_csv(const std::string& line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    cells.push_back(trim(std::string_view(line).substr(start, comma == std::string::npos ? comma : comma - start)));
+    cells.push_back(trim(
+        std::string_view(line).substr(start, comma == std::string::npos ? comma : comma - start)));
     if (comma == std::string::npos) return cells;
     start = comma + 1;
   }
@@ -44,18 +45,21 @@ struct Columns {
   bool has_weight = false;
 };
 
-Columns find_columns(const std::vector<std::string>& header, const std::string& where, const std::string& weight) {
+Columns find_columns(const std::vector<std::string>& header, const std::string& where,
+                     const std::string& weight) {
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < header.size(); ++i) index.emplace(header[i], i);
   const auto column = [&](const std::string& name) {
     const auto it = index.find(name);
     if (it == index.end())
-      throw TableError(fmt::format("{}: missing column '{}' (the header needs frequency_hz, amplitude, stiffness, "
-                                   "loss_angle_deg{})",
-                                   where, name, weight.empty() ? "" : ", " + weight));
+      throw TableError(fmt::format(
+          "{}: missing column '{}' (the header needs frequency_hz, amplitude, stiffness, "
+          "loss_angle_deg{})",
+          where, name, weight.empty() ? "" : ", " + weight));
     return it->second;
   };
-  Columns c{column("frequency_hz"), column("amplitude"), column("stiffness"), column("loss_angle_deg"), 0};
+  Columns c{column("frequency_hz"), column("amplitude"), column("stiffness"),
+            column("loss_angle_deg"), 0};
   if (!weight.empty()) {
     c.weight = column(weight);
     c.has_weight = true;
@@ -63,13 +67,15 @@ Columns find_columns(const std::vector<std::string>& header, const std::string& 
   return c;
 }
 
-double number(const std::vector<std::string>& cells, std::size_t i, const std::string& name, const std::string& where) {
+double number(const std::vector<std::string>& cells, std::size_t i, const std::string& name,
+              const std::string& where) {
   const std::string& text = cells[i];
   double v = 0;
   const char* last = text.data() + text.size();
   const auto [end, ec] = std::from_chars(text.data(), last, v);
   if (text.empty() || ec != std::errc() || end != last || !std::isfinite(v))
-    throw TableError(fmt::format("{}: column '{}': '{}' is not a finite number", where, name, text));
+    throw TableError(
+        fmt::format("{}: column '{}': '{}' is not a finite number", where, name, text));
   return v;
 }
 
@@ -97,7 +103,8 @@ std::vector<StiffnessPoint> read_stiffness_table(std::istream& in, const std::st
       continue;
     }
     if (cells.size() != header_size)
-      throw TableError(fmt::format("{}: {} cells but the header has {}", where, cells.size(), header_size));
+      throw TableError(
+          fmt::format("{}: {} cells but the header has {}", where, cells.size(), header_size));
     StiffnessPoint p;
     p.line = line_no;
     p.frequency_hz = number(cells, columns->frequency, "frequency_hz", where);
@@ -106,16 +113,20 @@ std::vector<StiffnessPoint> read_stiffness_table(std::istream& in, const std::st
     p.loss_angle_deg = number(cells, columns->loss, "loss_angle_deg", where);
     if (columns->has_weight) p.weight = number(cells, columns->weight, weight_column, where);
     if (p.frequency_hz <= 0)
-      throw TableError(fmt::format("{}: column 'frequency_hz': {} must be > 0", where, cells[columns->frequency]));
+      throw TableError(fmt::format("{}: column 'frequency_hz': {} must be > 0", where,
+                                   cells[columns->frequency]));
     if (p.amplitude < 0)
-      throw TableError(fmt::format("{}: column 'amplitude': {} must be >= 0", where, cells[columns->amplitude]));
+      throw TableError(
+          fmt::format("{}: column 'amplitude': {} must be >= 0", where, cells[columns->amplitude]));
     if (p.stiffness <= 0)
-      throw TableError(fmt::format("{}: column 'stiffness': {} must be > 0 (|K*|)", where, cells[columns->stiffness]));
+      throw TableError(fmt::format("{}: column 'stiffness': {} must be > 0 (|K*|)", where,
+                                   cells[columns->stiffness]));
     if (!(p.loss_angle_deg > -90 && p.loss_angle_deg < 90))
-      throw TableError(fmt::format("{}: column 'loss_angle_deg': {} must be in (-90, 90) degrees", where,
-                                   cells[columns->loss]));
+      throw TableError(fmt::format("{}: column 'loss_angle_deg': {} must be in (-90, 90) degrees",
+                                   where, cells[columns->loss]));
     if (p.weight < 0)
-      throw TableError(fmt::format("{}: column '{}': {} must be >= 0", where, weight_column, cells[columns->weight]));
+      throw TableError(fmt::format("{}: column '{}': {} must be >= 0", where, weight_column,
+                                   cells[columns->weight]));
     rows.push_back(p);
   }
   if (!columns) throw TableError(fmt::format("{}: empty table (no header)", file_name));
@@ -123,13 +134,15 @@ std::vector<StiffnessPoint> read_stiffness_table(std::istream& in, const std::st
   return rows;
 }
 
-std::vector<StiffnessPoint> read_stiffness_table_file(const std::string& path, const std::string& weight_column) {
+std::vector<StiffnessPoint> read_stiffness_table_file(const std::string& path,
+                                                      const std::string& weight_column) {
   std::ifstream in(path);
   if (!in) throw TableError(fmt::format("{}: cannot open the table", path));
   return read_stiffness_table(in, path, weight_column);
 }
 
-std::vector<std::vector<StiffnessPoint>> split_by_amplitude(const std::vector<StiffnessPoint>& rows) {
+std::vector<std::vector<StiffnessPoint>> split_by_amplitude(
+    const std::vector<StiffnessPoint>& rows) {
   std::map<double, std::vector<StiffnessPoint>> groups;
   for (const StiffnessPoint& p : rows) groups[p.amplitude].push_back(p);
   std::vector<std::vector<StiffnessPoint>> out;

@@ -20,8 +20,10 @@ double step(const Vector& x, const Vector& typical, std::size_t i) {
 
 }  // namespace
 
-Vector central_difference_gradient(const ScalarFunction& f, const Vector& x, const Vector& typical) {
-  if (!typical.empty() && typical.size() != x.size()) throw std::invalid_argument("typical: wrong size");
+Vector central_difference_gradient(const ScalarFunction& f, const Vector& x,
+                                   const Vector& typical) {
+  if (!typical.empty() && typical.size() != x.size())
+    throw std::invalid_argument("typical: wrong size");
   Vector g(x.size());
   Vector xp = x;
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -37,8 +39,10 @@ Vector central_difference_gradient(const ScalarFunction& f, const Vector& x, con
   return g;
 }
 
-Vector central_difference_jacobian(const VectorFunction& gfun, const Vector& x, const Vector& typical) {
-  if (!typical.empty() && typical.size() != x.size()) throw std::invalid_argument("typical: wrong size");
+Vector central_difference_jacobian(const VectorFunction& gfun, const Vector& x,
+                                   const Vector& typical) {
+  if (!typical.empty() && typical.size() != x.size())
+    throw std::invalid_argument("typical: wrong size");
   const std::size_t n = x.size();
   Vector jac;
   std::size_t m = 0;
@@ -54,7 +58,8 @@ Vector central_difference_jacobian(const VectorFunction& gfun, const Vector& x, 
       m = gp.size();
       jac.assign(m * n, 0.0);
     }
-    if (gp.size() != m || gm.size() != m) throw std::invalid_argument("central_difference_jacobian: size changed");
+    if (gp.size() != m || gm.size() != m)
+      throw std::invalid_argument("central_difference_jacobian: size changed");
     for (std::size_t r = 0; r < m; ++r) jac[r * n + i] = (gp[r] - gm[r]) / (up - xp[i]);
     xp[i] = x[i];
   }

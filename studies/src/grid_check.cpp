@@ -32,8 +32,9 @@ double violation(const OptimizationProblem& p, const Vector& responses) {
 
 }  // namespace
 
-GridCheck grid_check(const OptimizationProblem& problem, const Vector& center, int points_per_variable,
-                     double relative_radius, double feasibility_tolerance) {
+GridCheck grid_check(const OptimizationProblem& problem, const Vector& center,
+                     int points_per_variable, double relative_radius,
+                     double feasibility_tolerance) {
   const std::size_t n = problem.variables.size();
   if (center.size() != n) throw std::invalid_argument("grid_check: centre has the wrong size");
   if (points_per_variable < 1) throw std::invalid_argument("grid_check: points_per_variable < 1");

@@ -1,9 +1,9 @@
 // solve_nlp (nlp.hpp): checks the problem, runs Ipopt on the DenseTnlp adapter and reports its
 // ApplicationReturnStatus by name.
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
 #include <fmt/format.h>
 
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
 #include <stdexcept>
 
 #include "cvm/studies/nlp.hpp"
@@ -15,25 +15,44 @@ namespace {
 
 std::string status_name(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
-    case Ipopt::Internal_Error: return "Internal_Error";
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
   }
   return fmt::format("Ipopt status {}", static_cast<int>(s));
 }
@@ -42,22 +61,29 @@ void check(const NlpProblem& p) {
   const std::size_t n = p.x_start.size(), m = p.g_lower.size();
   if (n == 0) throw std::invalid_argument("solve_nlp: no variables");
   if (p.x_lower.size() != n || p.x_upper.size() != n)
-    throw std::invalid_argument(fmt::format("solve_nlp: {} variables but {} lower and {} upper bounds", n,
-                                            p.x_lower.size(), p.x_upper.size()));
-  if (p.g_upper.size() != m) throw std::invalid_argument("solve_nlp: constraint bounds differ in length");
-  if (!p.objective || !p.gradient) throw std::invalid_argument("solve_nlp: objective and gradient are required");
+    throw std::invalid_argument(
+        fmt::format("solve_nlp: {} variables but {} lower and {} upper bounds", n, p.x_lower.size(),
+                    p.x_upper.size()));
+  if (p.g_upper.size() != m)
+    throw std::invalid_argument("solve_nlp: constraint bounds differ in length");
+  if (!p.objective || !p.gradient)
+    throw std::invalid_argument("solve_nlp: objective and gradient are required");
   if (m > 0 && (!p.constraints || !p.jacobian))
     throw std::invalid_argument("solve_nlp: constraints need their function and Jacobian");
   for (std::size_t i = 0; i < n; ++i)
     if (!(p.x_lower[i] <= p.x_upper[i]))
-      throw std::invalid_argument(fmt::format("solve_nlp: variable {} has lower bound {} > upper bound {}", i,
-                                              p.x_lower[i], p.x_upper[i]));
+      throw std::invalid_argument(
+          fmt::format("solve_nlp: variable {} has lower bound {} > upper bound {}", i, p.x_lower[i],
+                      p.x_upper[i]));
   for (std::size_t j = 0; j < m; ++j)
     if (!(p.g_lower[j] <= p.g_upper[j]))
-      throw std::invalid_argument(fmt::format("solve_nlp: constraint {} has lower bound {} > upper bound {}", j,
-                                              p.g_lower[j], p.g_upper[j]));
-  if (!p.x_scaling.empty() && p.x_scaling.size() != n) throw std::invalid_argument("solve_nlp: x_scaling size");
-  if (!p.g_scaling.empty() && p.g_scaling.size() != m) throw std::invalid_argument("solve_nlp: g_scaling size");
+      throw std::invalid_argument(
+          fmt::format("solve_nlp: constraint {} has lower bound {} > upper bound {}", j,
+                      p.g_lower[j], p.g_upper[j]));
+  if (!p.x_scaling.empty() && p.x_scaling.size() != n)
+    throw std::invalid_argument("solve_nlp: x_scaling size");
+  if (!p.g_scaling.empty() && p.g_scaling.size() != m)
+    throw std::invalid_argument("solve_nlp: g_scaling size");
 }
 
 }  // namespace
@@ -69,10 +95,13 @@ NlpResult solve_nlp(const NlpProblem& problem, const NlpOptions& options) {
   app->Options()->SetStringValue("sb", "yes");  // no banner on stdout
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   app->Options()->SetNumericValue("tol", options.tolerance);
-  app->Options()->SetStringValue("hessian_approximation", problem.hessian ? "exact" : "limited-memory");
-  const bool scaled = problem.objective_scaling != 1.0 || !problem.x_scaling.empty() || !problem.g_scaling.empty();
+  app->Options()->SetStringValue("hessian_approximation",
+                                 problem.hessian ? "exact" : "limited-memory");
+  const bool scaled =
+      problem.objective_scaling != 1.0 || !problem.x_scaling.empty() || !problem.g_scaling.empty();
   app->Options()->SetStringValue("nlp_scaling_method", scaled ? "user-scaling" : "gradient-based");
-  if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("solve_nlp: Ipopt did not initialise");
+  if (app->Initialize() != Ipopt::Solve_Succeeded)
+    throw std::runtime_error("solve_nlp: Ipopt did not initialise");
 
   auto* raw = new detail::DenseTnlp(problem);
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp = raw;  // owns raw
@@ -81,7 +110,8 @@ NlpResult solve_nlp(const NlpProblem& problem, const NlpOptions& options) {
 
   NlpResult result = std::move(raw->result());
   result.status = status_name(status);
-  result.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  result.converged =
+      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats))
     result.iterations = stats->IterationCount();
   else if (!result.history.empty())

@@ -52,19 +52,21 @@ void check(const OptimizationProblem& p) {
   if (!p.evaluate) throw std::invalid_argument("minimize: no evaluator");
   for (const DesignVariable& v : p.variables)
     if (!(v.lower <= v.start && v.start <= v.upper))
-      throw std::invalid_argument(
-          fmt::format("minimize: variable {} starts at {} outside [{}, {}]", v.name, v.start, v.lower, v.upper));
+      throw std::invalid_argument(fmt::format("minimize: variable {} starts at {} outside [{}, {}]",
+                                              v.name, v.start, v.lower, v.upper));
 }
 
 Vector row(const Vector& jacobian, std::size_t r, std::size_t n) {
-  if (jacobian.size() < (r + 1) * n) throw std::invalid_argument("minimize: response Jacobian too small");
+  if (jacobian.size() < (r + 1) * n)
+    throw std::invalid_argument("minimize: response Jacobian too small");
   return Vector(jacobian.begin() + static_cast<std::ptrdiff_t>(r * n),
                 jacobian.begin() + static_cast<std::ptrdiff_t>((r + 1) * n));
 }
 
 const double& response(const Vector& r, std::size_t i) {
   if (i >= r.size())
-    throw std::invalid_argument(fmt::format("minimize: response {} asked but the evaluator gave {}", i, r.size()));
+    throw std::invalid_argument(
+        fmt::format("minimize: response {} asked but the evaluator gave {}", i, r.size()));
   return r[i];
 }
 
@@ -84,8 +86,12 @@ OptimizationResult minimize(const OptimizationProblem& problem, const NlpOptions
     // take comparable steps.
     nlp.x_scaling.push_back(1.0 / std::abs(v.typical == 0 ? 1.0 : v.typical));
   }
-  nlp.objective = [cache, &problem](const Vector& x) { return response(cache->at(x), problem.objective); };
-  nlp.gradient = [cache, &problem, n](const Vector& x) { return row(cache->jacobian_at(x), problem.objective, n); };
+  nlp.objective = [cache, &problem](const Vector& x) {
+    return response(cache->at(x), problem.objective);
+  };
+  nlp.gradient = [cache, &problem, n](const Vector& x) {
+    return row(cache->jacobian_at(x), problem.objective, n);
+  };
   for (const ResponseBound& c : problem.constraints) {
     nlp.g_lower.push_back(c.lower);
     nlp.g_upper.push_back(c.upper);
@@ -93,7 +99,8 @@ OptimizationResult minimize(const OptimizationProblem& problem, const NlpOptions
   if (!problem.constraints.empty()) {
     nlp.constraints = [cache, &problem](const Vector& x) {
       Vector g;
-      for (const ResponseBound& c : problem.constraints) g.push_back(response(cache->at(x), c.response));
+      for (const ResponseBound& c : problem.constraints)
+        g.push_back(response(cache->at(x), c.response));
       return g;
     };
     nlp.jacobian = [cache, &problem, n](const Vector& x) {
@@ -122,7 +129,8 @@ OptimizationResult minimize(const OptimizationProblem& problem, const NlpOptions
 void write_history_csv(std::ostream& out, const std::vector<NlpIteration>& history) {
   out << "iteration,objective,inf_pr,inf_du\n";
   for (const NlpIteration& it : history)
-    out << fmt::format("{},{:.17g},{:.6e},{:.6e}\n", it.iteration, it.objective, it.inf_pr, it.inf_du);
+    out << fmt::format("{},{:.17g},{:.6e},{:.6e}\n", it.iteration, it.objective, it.inf_pr,
+                       it.inf_du);
 }
 
 }  // namespace cvm::studies

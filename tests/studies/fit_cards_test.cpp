@@ -29,7 +29,8 @@ cvm::studies::FitReport report(const cvm::studies::BushingModel& m, const std::v
   return r;
 }
 
-cvm::bulk::ReadResult read_back(const cvm::studies::FitReport& r, const cvm::studies::FitCardOptions& o) {
+cvm::bulk::ReadResult read_back(const cvm::studies::FitReport& r,
+                                const cvm::studies::FitCardOptions& o) {
   std::ostringstream bdf;
   cvm::studies::write_fit_bdf(bdf, r, o);
   return cvm::bulk::read_deck_text("fit.bdf", bdf.str(), ".");

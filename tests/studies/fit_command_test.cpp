@@ -26,7 +26,8 @@ std::string rows(const std::vector<double>& p, double amplitude, double noise = 
     const double f = std::pow(100.0, i / 15.0);
     auto k = cvm::studies::bushing_stiffness(m, p, 2 * std::numbers::pi * f);
     if (noise > 0) k *= 1.0 + noise * std::complex<double>(g(rng), g(rng)) / std::sqrt(2.0);
-    csv += fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}\n", f, amplitude, std::abs(k), std::arg(k) * 180 / std::numbers::pi);
+    csv += fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}\n", f, amplitude, std::abs(k),
+                       std::arg(k) * 180 / std::numbers::pi);
   }
   return csv;
 }
@@ -47,13 +48,15 @@ TEST_F(Fit, RecoversOneParameterSetPerAmplitude) {
     EXPECT_EQ(f["ipopt_status"], "Solve_Succeeded");
     EXPECT_EQ(f["property_id"], 20 + static_cast<int>(a));
     const std::vector<double> got{f["k0"], f["c0"], f["maxwell"][0]["k"], f["maxwell"][0]["c"]};
-    for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(got[i], (*truth[a])[i], 1e-6 * (*truth[a])[i]) << a << " " << i;
+    for (std::size_t i = 0; i < 4; ++i)
+      EXPECT_NEAR(got[i], (*truth[a])[i], 1e-6 * (*truth[a])[i]) << a << " " << i;
     EXPECT_LT(f["rms_error"].get<double>(), 1e-8);
   }
   const std::string bdf = cvm::test::slurp(dir_ / "fit" / "mount_fit.bdf");
   EXPECT_NE(bdf.find("PBUSH*  20"), std::string::npos);
   EXPECT_NE(bdf.find("PBUSHT* 21"), std::string::npos);
-  EXPECT_NE(cvm::test::slurp(dir_ / "fit" / "mount_fit.csv").find("model_stiffness"), std::string::npos);
+  EXPECT_NE(cvm::test::slurp(dir_ / "fit" / "mount_fit.csv").find("model_stiffness"),
+            std::string::npos);
   // Nothing is written next to the table.
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir_ / "deck")) ++files;
@@ -76,7 +79,8 @@ TEST_F(Fit, MalformedTablesExitNonZeroNamingFileAndLine) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"frequency_hz,amplitude,stiffness\n1,1,1e5\n", "bad.csv:1: missing column 'loss_angle_deg'"},
       {kHeader + "1,1,1e5,5\n-3,1,1e5,5\n", "bad.csv:3: column 'frequency_hz': -3 must be > 0"},
-      {kHeader + "1,1,1e5,5\n2,1,1e5,five\n", "bad.csv:3: column 'loss_angle_deg': 'five' is not a finite number"},
+      {kHeader + "1,1,1e5,5\n2,1,1e5,five\n",
+       "bad.csv:3: column 'loss_angle_deg': 'five' is not a finite number"},
   };
   for (const auto& [csv, message] : cases) {
     deck("bad.csv", csv);
@@ -88,7 +92,8 @@ TEST_F(Fit, MalformedTablesExitNonZeroNamingFileAndLine) {
   deck("ok.csv", kHeader + rows({2e5, 100.0, 1e5, 1e3}, 1.0));
   const auto unknown = cvm("fit ok.csv --model maxwell:2 -o ../out");
   EXPECT_EQ(unknown.exit_code, 1);
-  EXPECT_NE(unknown.err.find("unknown bushing model 'maxwell:2'"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("unknown bushing model 'maxwell:2'"), std::string::npos)
+      << unknown.err;
   const auto weights = cvm("fit ok.csv --model kv --weights w -o ../out");
   EXPECT_EQ(weights.exit_code, 1);
   EXPECT_NE(weights.err.find("ok.csv:1: missing column 'w'"), std::string::npos) << weights.err;

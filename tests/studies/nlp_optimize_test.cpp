@@ -18,11 +18,13 @@ using cvm::studies::Vector;
 // (The unbounded optimum (-1, -2) violates x0 >= 0.5, so both the bound and the circle are active.)
 cvm::studies::OptimizationProblem circle_problem(bool analytic) {
   cvm::studies::OptimizationProblem p;
-  p.variables = {{"x0", 2.0, 0.5, 10.0, 1.0}, {"x1", 0.0, -cvm::studies::kInfinity, cvm::studies::kInfinity, 1.0}};
+  p.variables = {{"x0", 2.0, 0.5, 10.0, 1.0},
+                 {"x1", 0.0, -cvm::studies::kInfinity, cvm::studies::kInfinity, 1.0}};
   p.evaluate = [](const Vector& x) { return Vector{x[0] + 2 * x[1], x[0] * x[0] + x[1] * x[1]}; };
   p.objective = 0;
   p.constraints = {{1, -cvm::studies::kInfinity, 5.0}};
-  if (analytic) p.response_jacobian = [](const Vector& x) { return Vector{1.0, 2.0, 2 * x[0], 2 * x[1]}; };
+  if (analytic)
+    p.response_jacobian = [](const Vector& x) { return Vector{1.0, 2.0, 2 * x[0], 2 * x[1]}; };
   return p;
 }
 
@@ -68,7 +70,8 @@ TEST(Optimize, GridCheckAroundTheOptimumFindsNothingBetter) {
 
 TEST(Optimize, InfeasibleProblemReportsIpoptStatus) {
   auto p = circle_problem(true);
-  // x0 + 2 x1 >= 20 and x0^2 + x1^2 <= 5 have no common point (max of x0 + 2 x1 on the circle is 5).
+  // x0 + 2 x1 >= 20 and x0^2 + x1^2 <= 5 have no common point (max of x0 + 2 x1 on the circle is
+  // 5).
   p.constraints.push_back({0, 20.0, cvm::studies::kInfinity});
   const auto r = cvm::studies::minimize(p);
   EXPECT_FALSE(r.converged);
@@ -80,7 +83,9 @@ TEST(Nlp, MaximumIterationsIsReportedByName) {
   p.x_start = {-1.2, 1.0};
   p.x_lower = {-cvm::studies::kInfinity, -cvm::studies::kInfinity};
   p.x_upper = {cvm::studies::kInfinity, cvm::studies::kInfinity};
-  p.objective = [](const Vector& x) { return 100 * std::pow(x[1] - x[0] * x[0], 2) + std::pow(1 - x[0], 2); };
+  p.objective = [](const Vector& x) {
+    return 100 * std::pow(x[1] - x[0] * x[0], 2) + std::pow(1 - x[0], 2);
+  };
   p.gradient = [](const Vector& x) {
     return Vector{-400 * x[0] * (x[1] - x[0] * x[0]) - 2 * (1 - x[0]), 200 * (x[1] - x[0] * x[0])};
   };
@@ -95,25 +100,32 @@ TEST(Nlp, MaximumIterationsIsReportedByName) {
 }
 
 TEST(Nlp, AnalyticGradientMatchesCentralDifferences) {
-  const auto f = [](const Vector& x) { return std::exp(0.3 * x[0]) * std::sin(x[1]) + x[0] * x[0] * x[1] * 1e3; };
+  const auto f = [](const Vector& x) {
+    return std::exp(0.3 * x[0]) * std::sin(x[1]) + x[0] * x[0] * x[1] * 1e3;
+  };
   const Vector x{1.7, -0.4};
   const Vector analytic{0.3 * std::exp(0.3 * x[0]) * std::sin(x[1]) + 2e3 * x[0] * x[1],
                         std::exp(0.3 * x[0]) * std::cos(x[1]) + 1e3 * x[0] * x[0]};
   const Vector fd = cvm::studies::central_difference_gradient(f, x);
-  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(fd[i], analytic[i], 1e-5 * std::abs(analytic[i])) << i;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    EXPECT_NEAR(fd[i], analytic[i], 1e-5 * std::abs(analytic[i])) << i;
 }
 
 TEST(Optimize, ResponseJacobianMatchesCentralDifferences) {
   const auto p = circle_problem(true);
   const Vector x{0.7, -1.9};
-  const Vector analytic = p.response_jacobian(x), fd = cvm::studies::central_difference_jacobian(p.evaluate, x);
+  const Vector analytic = p.response_jacobian(x),
+               fd = cvm::studies::central_difference_jacobian(p.evaluate, x);
   ASSERT_EQ(fd.size(), analytic.size());
-  for (std::size_t i = 0; i < fd.size(); ++i) EXPECT_NEAR(fd[i], analytic[i], 1e-5 * std::abs(analytic[i])) << i;
+  for (std::size_t i = 0; i < fd.size(); ++i)
+    EXPECT_NEAR(fd[i], analytic[i], 1e-5 * std::abs(analytic[i])) << i;
 }
 
 TEST(Nlp, CallbackErrorsReachTheCaller) {
   auto p = circle_problem(true);
-  p.evaluate = [](const Vector&) -> Vector { throw std::runtime_error("variant 3: singular stiffness"); };
+  p.evaluate = [](const Vector&) -> Vector {
+    throw std::runtime_error("variant 3: singular stiffness");
+  };
   EXPECT_THROW(
       {
         try {
@@ -135,7 +147,8 @@ TEST(Optimize, HistoryCsvHasOneRowPerIteration) {
   cvm::studies::write_history_csv(csv, r.history);
   const std::string text = csv.str();
   EXPECT_EQ(text.rfind("iteration,objective,inf_pr,inf_du\n", 0), 0u);
-  EXPECT_EQ(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')), r.history.size() + 1);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')),
+            r.history.size() + 1);
 }
 
 }  // namespace CVM_TEST_NS

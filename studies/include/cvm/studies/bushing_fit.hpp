@@ -30,10 +30,12 @@ struct TableError : std::runtime_error {
 // Blank lines and lines starting with '#' are skipped.
 std::vector<StiffnessPoint> read_stiffness_table(std::istream& in, const std::string& file_name,
                                                  const std::string& weight_column = "");
-std::vector<StiffnessPoint> read_stiffness_table_file(const std::string& path, const std::string& weight_column = "");
+std::vector<StiffnessPoint> read_stiffness_table_file(const std::string& path,
+                                                      const std::string& weight_column = "");
 
 // Rows grouped by amplitude (ascending), for one fit per amplitude.
-std::vector<std::vector<StiffnessPoint>> split_by_amplitude(const std::vector<StiffnessPoint>& rows);
+std::vector<std::vector<StiffnessPoint>> split_by_amplitude(
+    const std::vector<StiffnessPoint>& rows);
 
 // The error measure: e_j = (K(w_j) - K_j) / |K_j| and
 //   rms = sqrt( sum w_j |e_j|^2 / sum w_j ).
@@ -42,7 +44,8 @@ double relative_rms_error(const BushingModel& model, const std::vector<double>& 
 
 // The least-squares objective Ipopt minimises, f(q) = rms^2 / 2 over q = ln p, and its analytic
 // gradient (bushing_fit.cpp); public so tests can check the gradient against finite differences.
-double fit_objective(const BushingModel& model, const std::vector<StiffnessPoint>& rows, const Vector& log_parameters);
+double fit_objective(const BushingModel& model, const std::vector<StiffnessPoint>& rows,
+                     const Vector& log_parameters);
 Vector fit_objective_gradient(const BushingModel& model, const std::vector<StiffnessPoint>& rows,
                               const Vector& log_parameters);
 

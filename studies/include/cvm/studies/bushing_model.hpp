@@ -20,12 +20,13 @@ struct BushingModel {
 // Parses "kv" or "kv+maxwell:N" (N = 1..8); throws std::invalid_argument naming the text.
 BushingModel parse_bushing_model(const std::string& text);
 
-std::complex<double> bushing_stiffness(const BushingModel& model, const std::vector<double>& parameters,
-                                       double omega);
+std::complex<double> bushing_stiffness(const BushingModel& model,
+                                       const std::vector<double>& parameters, double omega);
 // dK*/dp_k for every parameter p_k, analytically:
 //   dK/dk0 = 1, dK/dc0 = i w, dK/dk_i = (i w c_i)^2 / (k_i + i w c_i)^2,
 //   dK/dc_i = i w k_i^2 / (k_i + i w c_i)^2.
 std::vector<std::complex<double>> bushing_stiffness_gradient(const BushingModel& model,
-                                                             const std::vector<double>& parameters, double omega);
+                                                             const std::vector<double>& parameters,
+                                                             double omega);
 
 }  // namespace cvm::studies

@@ -10,11 +10,12 @@
 namespace cvm::studies {
 
 struct FitCardOptions {
-  int property_id = 1;     // PBUSH/PBUSHT PID of the first amplitude; the next ones count up
-  int component = 1;       // PBUSH direction 1..6 the fit is written to
-  int table_id = 1001;     // TABLED1 ids: K of amplitude a is table_id + 2a, B is table_id + 2a + 1
-  double reference_hz = 0;  // PBUSH frequency; 0: geometric mean of the lowest and highest table frequency
-  int table_points = 41;   // log-spaced TABLED1 points over the table's frequency range
+  int property_id = 1;  // PBUSH/PBUSHT PID of the first amplitude; the next ones count up
+  int component = 1;    // PBUSH direction 1..6 the fit is written to
+  int table_id = 1001;  // TABLED1 ids: K of amplitude a is table_id + 2a, B is table_id + 2a + 1
+  double reference_hz =
+      0;  // PBUSH frequency; 0: geometric mean of the lowest and highest table frequency
+  int table_points = 41;  // log-spaced TABLED1 points over the table's frequency range
 };
 
 // One fit per amplitude group (split_by_amplitude), fits[i] for groups[i].

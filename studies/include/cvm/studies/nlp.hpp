@@ -19,8 +19,8 @@ inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 struct NlpProblem {
   Vector x_start, x_lower, x_upper;  // n entries each; +-kInfinity for no bound
   ScalarFunction objective;
-  VectorFunction gradient;  // n entries
-  Vector g_lower, g_upper;  // m entries; equal for an equality constraint
+  VectorFunction gradient;     // n entries
+  Vector g_lower, g_upper;     // m entries; equal for an equality constraint
   VectorFunction constraints;  // m entries (may be empty when m = 0)
   VectorFunction jacobian;     // dense m x n, row-major
   // Optional Hessian of the Lagrangian sigma f + sum lambda_i g_i, dense n x n row-major (only
@@ -46,7 +46,7 @@ struct NlpResult {
   Vector x;
   double objective = 0;
   Vector constraints;
-  std::string status;  // Ipopt's ApplicationReturnStatus, e.g. "Solve_Succeeded"
+  std::string status;      // Ipopt's ApplicationReturnStatus, e.g. "Solve_Succeeded"
   bool converged = false;  // Solve_Succeeded or Solved_To_Acceptable_Level
   int iterations = 0;
   std::vector<NlpIteration> history;
@@ -60,8 +60,10 @@ NlpResult solve_nlp(const NlpProblem& problem, const NlpOptions& options = {});
 // h_i = eps^(1/3) max(|x_i|, typical_i): the step that balances the O(h^2) truncation error
 // against the O(eps/h) rounding error of a central difference (Nocedal & Wright, Numerical
 // Optimization, 2nd ed., sec. 8.1). typical empty means typical_i = 1.
-Vector central_difference_gradient(const ScalarFunction& f, const Vector& x, const Vector& typical = {});
+Vector central_difference_gradient(const ScalarFunction& f, const Vector& x,
+                                   const Vector& typical = {});
 // The same for each entry of a vector function: a dense m x n Jacobian, row-major.
-Vector central_difference_jacobian(const VectorFunction& g, const Vector& x, const Vector& typical = {});
+Vector central_difference_jacobian(const VectorFunction& g, const Vector& x,
+                                   const Vector& typical = {});
 
 }  // namespace cvm::studies

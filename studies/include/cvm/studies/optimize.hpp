@@ -59,8 +59,9 @@ struct GridCheck {
   bool found = false;  // at least one feasible point
 };
 
-GridCheck grid_check(const OptimizationProblem& problem, const Vector& center, int points_per_variable,
-                     double relative_radius, double feasibility_tolerance = 1e-9);
+GridCheck grid_check(const OptimizationProblem& problem, const Vector& center,
+                     int points_per_variable, double relative_radius,
+                     double feasibility_tolerance = 1e-9);
 
 // iteration,objective,inf_pr,inf_du rows (CSV with a header).
 void write_history_csv(std::ostream& out, const std::vector<NlpIteration>& history);
