@@ -75,12 +75,22 @@ struct LeastSquares {
     Vector h(n * n, 0.0);
     Complex res;
     std::vector<Complex> dres;
+    double rr = 0;
     for (const StiffnessPoint& r : *rows) {
       row(p, r, res, dres);
+      rr += std::norm(res);
       for (std::size_t a = 0; a < n; ++a)
         for (std::size_t b = 0; b <= a; ++b)
           h[a * n + b] += sigma * (std::conj(dres[a]) * dres[b]).real();
     }
+    // Levenberg-Marquardt damping mu = |r|^2 (= rms^2) times the mean curvature: it bounds the
+    // steps along directions the data hardly determine (surplus branches), and vanishes at a zero
+    // residual, which keeps the local quadratic convergence (Yamashita & Fukushima, Computing
+    // Suppl. 15, 2001).
+    double trace = 0;
+    for (std::size_t a = 0; a < n; ++a) trace += h[a * n + a];
+    const double mu = rr * trace / static_cast<double>(n);
+    for (std::size_t a = 0; a < n; ++a) h[a * n + a] += mu;
     return h;
   }
 };
@@ -176,7 +186,7 @@ BushingFit fit_bushing(const BushingModel& model, const std::vector<StiffnessPoi
     nlp.hessian = [&ls](const Vector& q, double sigma, const Vector&) {
       return ls.gauss_newton(q, sigma);
     };
-    const NlpResult r = solve_nlp(nlp, {options.max_iterations, options.tolerance, 0});
+    const NlpResult r = solve_nlp(nlp, {options.max_iterations, options.tolerance, 0, {}});
     ++best.starts;
     Vector p = ls.physical(r.x);
     const double rms = relative_rms_error(model, p, rows);

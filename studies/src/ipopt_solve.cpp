@@ -4,6 +4,7 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "cvm/studies/nlp.hpp"
@@ -100,6 +101,26 @@ NlpResult solve_nlp(const NlpProblem& problem, const NlpOptions& options) {
   const bool scaled =
       problem.objective_scaling != 1.0 || !problem.x_scaling.empty() || !problem.g_scaling.empty();
   app->Options()->SetStringValue("nlp_scaling_method", scaled ? "user-scaling" : "gradient-based");
+  for (const auto& [name, value] : options.ipopt_options) {
+    // Set by the registered type, so Ipopt never prints a type complaint of its own.
+    const Ipopt::SmartPtr<const Ipopt::RegisteredOption> reg = app->RegOptions()->GetOption(name);
+    bool set = false;
+    if (Ipopt::IsValid(reg)) {
+      char* end = nullptr;
+      if (reg->Type() == Ipopt::OT_String) {
+        set = app->Options()->SetStringValue(name, value);
+      } else if (reg->Type() == Ipopt::OT_Number) {
+        const double v = std::strtod(value.c_str(), &end);
+        set = *end == '\0' && app->Options()->SetNumericValue(name, v);
+      } else if (reg->Type() == Ipopt::OT_Integer) {
+        const long v = std::strtol(value.c_str(), &end, 10);
+        set = *end == '\0' && app->Options()->SetIntegerValue(name, static_cast<Ipopt::Index>(v));
+      }
+    }
+    if (!set)
+      throw std::invalid_argument(
+          fmt::format("solve_nlp: Ipopt option {} = '{}' rejected", name, value));
+  }
   if (app->Initialize() != Ipopt::Solve_Succeeded)
     throw std::runtime_error("solve_nlp: Ipopt did not initialise");
 

@@ -143,6 +143,18 @@ TEST(BushingFit, NoisyTableReportsAnRmsErrorAtTheNoiseLevel) {
     EXPECT_NEAR(fit.parameters[i], kTwoBranches[i], 0.1 * kTwoBranches[i]) << i;
 }
 
+TEST(BushingFit, SurplusBranchesOnNoisyDataStillConverge) {
+  // Four branches for data from two: the surplus directions are nearly flat; the damped
+  // Gauss-Newton Hessian keeps Ipopt converging, and more branches never fit worse.
+  const auto rows = read(kHeader + table_csv(BushingModel{2}, kTwoBranches,
+                                             frequencies(0.5, 200, 40), 1.0, 0.02, 2026));
+  const auto two = cvm::studies::fit_bushing(BushingModel{2}, rows);
+  const auto four = cvm::studies::fit_bushing(BushingModel{4}, rows);
+  EXPECT_TRUE(two.converged) << two.status;
+  EXPECT_TRUE(four.converged) << four.status;
+  EXPECT_LE(four.rms_error, two.rms_error * (1 + 1e-6));
+}
+
 TEST(BushingFit, TablesWithSeveralAmplitudesAreFittedPerAmplitude) {
   const BushingModel m{1};
   const std::vector<double> small{2e5, 100.0, 1e5, 1e5 / 60.0}, large{1.5e5, 80.0, 6e4, 6e4 / 90.0};

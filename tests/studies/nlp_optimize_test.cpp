@@ -99,6 +99,17 @@ TEST(Nlp, MaximumIterationsIsReportedByName) {
   EXPECT_NEAR(r.x[1], 1.0, 1e-5);
 }
 
+TEST(Nlp, ExtraIpoptOptionsAreSetByTheirType) {
+  auto p = circle_problem(true);
+  cvm::studies::NlpOptions o;
+  o.ipopt_options = {{"mu_strategy", "adaptive"}, {"bound_push", "1e-4"}, {"acceptable_iter", "5"}};
+  EXPECT_TRUE(cvm::studies::minimize(p, o).converged);
+  o.ipopt_options = {{"no_such_option", "1"}};
+  EXPECT_THROW(cvm::studies::minimize(p, o), std::invalid_argument);
+  o.ipopt_options = {{"max_iter", "ten"}};
+  EXPECT_THROW(cvm::studies::minimize(p, o), std::invalid_argument);
+}
+
 TEST(Nlp, AnalyticGradientMatchesCentralDifferences) {
   const auto f = [](const Vector& x) {
     return std::exp(0.3 * x[0]) * std::sin(x[1]) + x[0] * x[0] * x[1] * 1e3;

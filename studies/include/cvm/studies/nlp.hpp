@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cvm::studies {
@@ -35,6 +36,9 @@ struct NlpOptions {
   int max_iterations = 200;
   double tolerance = 1e-8;  // Ipopt "tol"
   int print_level = 0;      // quiet by default; 5 is Ipopt's usual log
+  // Any other Ipopt options by name (e.g. {"acceptable_iter", "5"}), set after the above; the
+  // value is passed as an integer, a number or a string, whichever Ipopt's option expects.
+  std::vector<std::pair<std::string, std::string>> ipopt_options;
 };
 
 struct NlpIteration {
