@@ -20,7 +20,7 @@ namespace cvm::studies {
 namespace {
 
 std::string real(double v) {
-  return fmt::format("{:>16}", bulk::format_nastran_real(v, 15));  // a blank column between reals
+  return fmt::format(" {:<15}", bulk::format_nastran_real(v, 14));  // blanks around each real
 }
 
 // Logical fields 2..9 of the first line, then 2..9 of each continuation; each logical line is
