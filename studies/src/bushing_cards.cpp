@@ -1,4 +1,4 @@
-// The Nastran cards of `cvm fit` (docs/fit.md), in large field so the reals keep 16 columns:
+// The Nastran cards of `cvm fit` (docs/fit.md), in large field so the reals keep 11 digits:
 //   PBUSH  PID K  K1..K6 / blank B B1..B6            nominal values at the reference frequency
 //   PBUSHT PID K  TKID1..TKID6 / blank B TBID1..TBID6  frequency tables (QRG PBUSHT: the K, B
 //                                                        lines refer to TABLEDi ids per direction)
