@@ -94,6 +94,8 @@ std::vector<StiffnessPoint> read_stiffness_table(std::istream& in, const std::st
   std::vector<StiffnessPoint> rows;
   while (std::getline(in, line)) {
     ++line_no;
+    // Spreadsheets often save CSV with a UTF-8 byte-order mark before the header.
+    if (line_no == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (skipped(line)) continue;
     const std::vector<std::string> cells = split_csv(line);
     const std::string where = fmt::format("{}:{}", file_name, line_no);

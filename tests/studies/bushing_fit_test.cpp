@@ -205,6 +205,7 @@ TEST(BushingTable, MalformedTablesNameFileLineAndColumn) {
   expect_table_error(kHeader + "1,1,1e5,95\n",
                      "synthetic.csv:2: column 'loss_angle_deg': 95 must be in (-90, 90)");
   expect_table_error(kHeader, "synthetic.csv: no data rows");
+  EXPECT_EQ(read("\xEF\xBB\xBF" + kHeader + "1,1,1e5,5\n").size(), 1u);  // a byte-order mark
   EXPECT_THROW(cvm::studies::fit_bushing(BushingModel{2}, read(kHeader + "1,1,1e5,5\n2,1,1e5,5\n")),
                std::invalid_argument);
   EXPECT_THROW(cvm::studies::parse_bushing_model("kv+maxwell:0"), std::invalid_argument);
