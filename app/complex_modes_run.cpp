@@ -119,7 +119,9 @@ bool assemble_dynamic_subcase(const bulk::Deck& deck, const bulk::Subcase& sub, 
   if (!sink.has_errors()) {
     s.speeds = tyre::subcase_speeds(deck, sub, sink);
     if (rolling && !sink.has_errors()) {
-      s.speed_terms = tyre::boundary_speed_terms(deck, bulk, s.p, sink);
+      const tyre::PartLateralInertia inertia = part_lateral_inertia(deck.bulk, parts, s.model, s.p, errors);
+      if (!errors.empty()) return false;
+      s.speed_terms = tyre::boundary_speed_terms(deck, bulk, s.p, sink, &inertia);
       if (s.speeds.empty())
         errors.push_back(fmt::format("{}: TYRE/CENTRIF cards need a forward speed: SPEED = v in case control", where));
       else if (s.speeds.size() == 1 && !sink.has_errors())

@@ -148,6 +148,9 @@ std::optional<PartPlan> plan_part(const bulk::Deck& deck, int seid, const bulk::
   for (const auto& [p, r] : plan.to_residual) t += fmt::format(" {}", p);
   t += "\nrecovery";
   for (int p : plan.recovery_points) t += fmt::format(" {}", p);
+  // Version of what a reduction stores beyond the matrices: entries made before the lateral
+  // inertia column (CENTRIF SE) existed must not be reused.
+  t += "\nloads with lateral inertia";
   t += "\nmain bulk\n";
   for (const bulk::Param& p : deck.bulk.params)
     if (!residual_only_param(p.name)) bulk::write_card(t, p, bulk::FieldFormat::Large);

@@ -106,19 +106,26 @@ bool add_reduced_loads(const bulk::Deck& deck, const bulk::BulkData& part_bulk, 
                        const se::FSetProblem& f, const ComponentReduction& r, se::ReducedComponent& c,
                        std::vector<std::string>& errors, const std::string& where) {
   const std::vector<int> ids = load_set_ids(part_bulk);
-  if (ids.empty()) return true;
-  c.loads.resize(c.size(), static_cast<Eigen::Index>(ids.size()));
-  for (std::size_t j = 0; j < ids.size(); ++j) {
-    const se::LoadVectorResult lv = se::assemble_load_vector(deck, part_bulk, model, ids[j]);
-    for (const std::string& e : lv.errors) errors.push_back(fmt::format("{}: {}", where, e));
-    if (!lv.ok()) return false;
-    const Eigen::VectorXd p_n = f.mpc.T.transpose() * lv.p;
+  c.loads.resize(c.size(), static_cast<Eigen::Index>(ids.size() + 1));
+  const auto add_column = [&](const Eigen::VectorXd& p_g, int id) {
+    const Eigen::VectorXd p_n = f.mpc.T.transpose() * p_g;
     Eigen::VectorXd p_f(static_cast<Eigen::Index>(f.f_dofs.size()));
     for (std::size_t i = 0; i < f.f_dofs.size(); ++i)
       p_f(static_cast<Eigen::Index>(i)) = p_n(f.mpc.n_of_g[static_cast<std::size_t>(f.f_dofs[i])]);
-    c.loads.col(static_cast<Eigen::Index>(j)) = project_load_on_component(p_f, r);
-    c.load_ids.push_back(ids[j]);
+    c.loads.col(static_cast<Eigen::Index>(c.load_ids.size())) = project_load_on_component(p_f, r);
+    c.load_ids.push_back(id);
+  };
+  for (int id : ids) {
+    const se::LoadVectorResult lv = se::assemble_load_vector(deck, part_bulk, model, id);
+    for (const std::string& e : lv.errors) errors.push_back(fmt::format("{}: {}", where, e));
+    if (!lv.ok()) return false;
+    add_column(lv.p, id);
   }
+  // The inertia of a unit T2 translation of every grid (CENTRIF SE): M r_y as a load pattern.
+  Eigen::VectorXd r_y = Eigen::VectorXd::Zero(model.dofs.size());
+  for (const se::PointDofs& p : model.dofs.points())
+    if (p.kind == se::PointKind::Grid) r_y(p.first + 1) = 1.0;
+  add_column(model.M * r_y, se::kLateralInertiaLoadId);
   return true;
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 
 #include "component_recovery.hpp"
@@ -106,6 +107,37 @@ void add_component_damping(se::DynamicMatrices& p, const se::AssembledModel& res
   dk4.setFromTriplets(k4.begin(), k4.end());
   p.B = p.B + db;
   p.K4 = p.K4 + dk4;
+}
+
+std::map<int, Eigen::VectorXcd> part_lateral_inertia(const bulk::BulkData& bulk,
+                                                     const std::vector<PartSuperelement>& parts,
+                                                     const se::AssembledModel& residual, const se::DynamicMatrices& p,
+                                                     std::vector<std::string>& errors) {
+  std::map<int, Eigen::VectorXcd> out;
+  const auto named = [&](int seid) {
+    for (const bulk::Centrif& c : bulk.centrifs)
+      for (const bulk::IdRange& r : c.superelements)
+        if (seid >= r.first && seid <= r.last) return true;
+    return false;
+  };
+  for (const PartSuperelement& part : parts) {
+    if (!named(part.seid)) continue;
+    const se::ReducedComponent& c = part.component;
+    const auto column = std::find(c.load_ids.begin(), c.load_ids.end(), se::kLateralInertiaLoadId);
+    if (column == c.load_ids.end()) {
+      errors.push_back(fmt::format("CENTRIF SE {}: the reduced superelement has no lateral inertia vector (a .cvmse "
+                                   "file written without it); reduce the part with this cvm version",
+                                   part.seid));
+      continue;
+    }
+    const std::vector<int> rows = component_rows(residual, part, errors);
+    if (!errors.empty()) return out;
+    Eigen::VectorXcd f = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(p.dofs.size()));
+    const Eigen::Index j = column - c.load_ids.begin();
+    for (std::size_t i = 0; i < rows.size(); ++i) f(rows[i]) += c.loads(static_cast<Eigen::Index>(i), j);
+    out.emplace(part.seid, std::move(f));
+  }
+  return out;
 }
 
 postproc::RealEigenvectors part_interior_vectors(const PartSuperelement& part, const se::AssembledModel& residual,

@@ -2,6 +2,7 @@
 // Residual assembly (DESIGN.md pipeline, PHYSICS.md (5)): the residual structure's own elements
 // plus every reduced component, whose [u_b; q] rows land on the residual DOFs its boundary
 // points are connected to and on the scalar points that carry its modal coordinates.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,15 @@ void add_components(se::AssembledModel& residual, const std::vector<PartSuperele
 /// matrices of the residual (p-set index = g-set index of `residual`; dynamic_matrices.hpp).
 void add_component_damping(se::DynamicMatrices& p, const se::AssembledModel& residual,
                            const std::vector<PartSuperelement>& parts, std::vector<std::string>& errors);
+
+/// Per part named by a CENTRIF SE card of `bulk`: its reduced lateral inertia M r_y (the
+/// kLateralInertiaLoadId column) as a p-set vector of the residual, for
+/// tyre::boundary_speed_terms. A named part whose component lacks the column (an external
+/// .cvmse file) is an error in `errors`; ids that are not parts are left to that function.
+std::map<int, Eigen::VectorXcd> part_lateral_inertia(const bulk::BulkData& bulk,
+                                                     const std::vector<PartSuperelement>& parts,
+                                                     const se::AssembledModel& residual, const se::DynamicMatrices& p,
+                                                     std::vector<std::string>& errors);
 
 /// The displacements of a part's recovery points for residual mode shapes `phi_g` (residual
 /// g-set, one column per row of `table`), PHYSICS.md (6), labelled SUPERELEMENT seid.

@@ -65,6 +65,8 @@ TEST(VehicleCards, RangeErrorsNameFileLineAndField) {
       {"VSPEED,1,,10.,-5.\n", "field 4 (V): speeds must be > 0"},
       {"VSPEED1,1,,10.,5.,-1\n", "field 5 (N)"},
       {"CENTRIF,1,3\n", "at least one mass grid"},
+      {"CENTRIF,1,3,SE\n", "CENTRIF SE needs at least one superelement id"},
+      {"CENTRIF,1,3,SE,2,THRU,1\n", "a THRU range must run upwards"},
   };
   for (const auto& c : cases) {
     const auto r = read("", std::string(kGrids) + c.card);
@@ -73,6 +75,23 @@ TEST(VehicleCards, RangeErrorsNameFileLineAndField) {
     EXPECT_NE(m.find(c.line), std::string::npos) << m;
     EXPECT_NE(m.find(c.expect), std::string::npos) << m;
   }
+}
+
+TEST(VehicleCards, CentrifSuperelementFormReadsAndWritesBack) {
+  const auto r = read("", std::string(kGrids) + "CENTRIF,4,3,SE,1,THRU,3,7\n");
+  ASSERT_FALSE(r.diagnostics.has_errors()) << messages(r);
+  const bulk::Centrif& c = r.deck.bulk.centrifs.at(0);
+  EXPECT_TRUE(c.ranges.empty());
+  ASSERT_EQ(c.superelements.size(), 2u);
+  EXPECT_EQ(c.superelements[0].first, 1);
+  EXPECT_EQ(c.superelements[0].last, 3);
+  EXPECT_EQ(c.superelements[1].first, 7);
+  std::string text;
+  bulk::write_card(text, c, bulk::FieldFormat::Small);
+  EXPECT_NE(text.find("SE"), std::string::npos) << text;
+  const auto again = read("", std::string(kGrids) + text);
+  ASSERT_FALSE(again.diagnostics.has_errors()) << messages(again) << text;
+  EXPECT_EQ(again.deck.bulk.centrifs.at(0), c);
 }
 
 TEST(VehicleCards, SlipPointsGeneratedAboveLargestPointInTidOrder) {

@@ -98,10 +98,32 @@ void add_tyre(Builder& bld, const bulk::Tyre& t, int slip_point) {
 
 /// (9) B[:, phi_z,ref] += -V M r_y, r_y = 1 on T2 of the listed grids (those of a THRU range
 /// that are grids of the model); for a point mass m this is B[y, ref] = -m V.
-void add_centrif(Builder& bld, const bulk::Centrif& c, const se::ComplexSparse& mass) {
+void add_centrif(Builder& bld, const bulk::Centrif& c, const se::ComplexSparse& mass,
+                 const PartLateralInertia* part_inertia) {
   const std::string card = fmt::format("CENTRIF {}", c.cid);
   const int pr = bld.dof(c.gref, 6, c.origin, card, "2 (GREF)");
   if (pr < 0) return;
+  if (!c.superelements.empty()) {  // the SE form: every mass of the listed parts, reduced
+    for (const bulk::IdRange& r : c.superelements)
+      for (long long seid = r.first; seid <= r.last; ++seid) {
+        const Eigen::VectorXcd* inertia = nullptr;
+        if (part_inertia)
+          if (const auto it = part_inertia->find(static_cast<int>(seid)); it != part_inertia->end())
+            inertia = &it->second;
+        if (!inertia) {
+          if (r.first != r.last) continue;  // ids of a THRU range that are not parts are skipped
+          bld.sink.error(bld.deck.location(c.origin),
+                         fmt::format("{} field 4- (SEID): superelement {} is not a part superelement of this run{}",
+                                     card, seid,
+                                     part_inertia ? "" : " (the SE form needs reduced parts; cvm expand writes the residual alone)"));
+          bld.ok = false;
+          continue;
+        }
+        for (Eigen::Index i = 0; i < inertia->size(); ++i)
+          if ((*inertia)(i) != 0.0) bld.b.linear.emplace_back(static_cast<int>(i), pr, -(*inertia)(i));
+      }
+    return;
+  }
   Eigen::VectorXcd ry = Eigen::VectorXcd::Zero(mass.rows());
   for (const bulk::IdRange& r : c.ranges)
     for (long long g = r.first; g <= r.last; ++g) {
@@ -117,7 +139,7 @@ void add_centrif(Builder& bld, const bulk::Centrif& c, const se::ComplexSparse& 
 }  // namespace
 
 se::SpeedTerms boundary_speed_terms(const bulk::Deck& deck, const bulk::BulkData& bulk, const se::DynamicMatrices& p,
-                                    bulk::DiagnosticSink& sink) {
+                                    bulk::DiagnosticSink& sink, const PartLateralInertia* part_inertia) {
   Builder bld{deck, p.dofs, sink, {}, {}, {}};
   // The ids come from the deck's own bulk data: `bulk` already holds the generated EPOINTs,
   // which would push a second generation above them.
@@ -125,7 +147,7 @@ se::SpeedTerms boundary_speed_terms(const bulk::Deck& deck, const bulk::BulkData
   for (std::size_t k = 0; k < bulk.tyres.size(); ++k) add_tyre(bld, bulk.tyres[k], slip[k]);
   if (!bulk.centrifs.empty()) {
     const se::ComplexSparse mass = p.M - p.M_direct;
-    for (const auto& c : bulk.centrifs) add_centrif(bld, c, mass);
+    for (const auto& c : bulk.centrifs) add_centrif(bld, c, mass, part_inertia);
   }
   const Eigen::Index n = p.dofs.size();
   se::SpeedTerms terms;

@@ -86,41 +86,63 @@ void fields(IO& io, Tyre& c) {
   }
 }
 
+/// Ids with `A THRU B` ranges from field `first` to the last used field (CENTRIF grids or SEIDs).
+template <class IO>
+void read_id_ranges(IO& io, std::size_t first, const char* name, std::vector<IdRange>& out) {
+  out.clear();
+  const std::size_t last = io.last_used();
+  for (std::size_t i = first; i <= last; ++i) {
+    if (io.blank(i)) continue;
+    if (iequals(io.text(i), "THRU")) {
+      io.check(!out.empty() && out.back().first == out.back().last, i, "THRU",
+               fmt::format("THRU needs a single {} id before it", name));
+      std::size_t j = i + 1;
+      while (j <= last && io.blank(j)) ++j;
+      int hi = 0;
+      positive_id(io, j, name, hi);
+      io.check(hi > out.back().first, j, name, "a THRU range must run upwards");
+      out.back().last = hi;
+      i = j;
+      continue;
+    }
+    int g = 0;
+    positive_id(io, i, name, g);
+    out.push_back({g, g});
+  }
+}
+
+template <class IO>
+void write_id_ranges(IO& io, std::size_t first, const char* name, const std::vector<IdRange>& ranges) {
+  std::size_t i = first;
+  for (const IdRange& r : ranges) {
+    io.integer(i++, name, r.first);
+    if (r.last != r.first) {
+      io.set(i++, "THRU");
+      io.integer(i++, name, r.last);
+    }
+  }
+}
+
 template <class IO>
 void fields(IO& io, Centrif& c) {
   positive_id(io, 1, "CID", c.cid);
   positive_id(io, 2, "GREF", c.gref);
   if constexpr (IO::reading) {
-    c.ranges.clear();
-    const std::size_t last = io.last_used();
-    for (std::size_t i = 3; i <= last; ++i) {
-      if (io.blank(i)) continue;
-      if (iequals(io.text(i), "THRU")) {
-        io.check(!c.ranges.empty() && c.ranges.back().first == c.ranges.back().last, i, "THRU",
-                 "THRU needs a single grid id before it");
-        std::size_t j = i + 1;
-        while (j <= last && io.blank(j)) ++j;
-        int hi = 0;
-        positive_id(io, j, "G", hi);
-        io.check(hi > c.ranges.back().first, j, "G", "a THRU range must run upwards");
-        c.ranges.back().last = hi;
-        i = j;
-        continue;
-      }
-      int g = 0;
-      positive_id(io, i, "G", g);
-      c.ranges.push_back({g, g});
+    const bool se_form = !io.blank(3) && iequals(io.text(3), "SE");
+    if (se_form) {
+      c.ranges.clear();
+      read_id_ranges(io, 4, "SEID", c.superelements);
+      io.check(!c.superelements.empty(), 4, "SEID", "CENTRIF SE needs at least one superelement id");
+    } else {
+      c.superelements.clear();
+      read_id_ranges(io, 3, "G", c.ranges);
+      io.check(!c.ranges.empty(), 3, "G1", "at least one mass grid is required");
     }
-    io.check(!c.ranges.empty(), 3, "G1", "at least one mass grid is required");
+  } else if (!c.superelements.empty()) {
+    io.set(3, "SE");
+    write_id_ranges(io, 4, "SEID", c.superelements);
   } else {
-    std::size_t i = 3;
-    for (const IdRange& r : c.ranges) {
-      io.integer(i++, "G", r.first);
-      if (r.last != r.first) {
-        io.set(i++, "THRU");
-        io.integer(i++, "G", r.last);
-      }
-    }
+    write_id_ranges(io, 3, "G", c.ranges);
   }
 }
 

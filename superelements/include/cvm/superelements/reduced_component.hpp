@@ -39,6 +39,12 @@ struct ComponentStatistics {
   bool operator==(const ComponentStatistics&) const = default;
 };
 
+/// The load id of the column of ReducedComponent::loads that holds T^T M r_y, the reduced inertia
+/// of a unit lateral (T2) translation of every grid of the part: the centrifugal terms of all the
+/// part's masses (CENTRIF SE, PHYSICS.md (9)) need it, and a grounded part has no rigid lateral
+/// motion in its reduced coordinates to rebuild it from.
+inline constexpr int kLateralInertiaLoadId = -1;
+
 struct ReducedComponent {
   int seid = 0;
   std::string method;  ///< "CRAIG-BAMPTON" or "GUYAN"
@@ -52,7 +58,7 @@ struct ReducedComponent {
   Eigen::MatrixXd b;   ///< (b+q)^2 reduced viscous damping (empty: none)
   Eigen::MatrixXd k4;  ///< (b+q)^2 reduced structural damping (empty: none)
   Eigen::MatrixXd loads;  ///< (b+q) x n_loads reduced load vectors T^T P (empty: none)
-  std::vector<int> load_ids;  ///< the load set id of each column of `loads`
+  std::vector<int> load_ids;  ///< the load set id of each column of `loads` (kLateralInertiaLoadId: M r_y)
 
   /// Interior recovery, PHYSICS.md (6), restricted to the requested points:
   /// u_r = recovery_psi u_b + recovery_phi q.

@@ -1,4 +1,5 @@
 #pragma once
+#include <map>
 // The rolling-vehicle boundary terms of PHYSICS.md (9)-(13) as p-set SpeedTerms: one slip-angle
 // extra point per TYRE (straight-tangent lateral tyre, (10)-(11)), the vertical point contact
 // (12), the wheel gyroscopics (13) and the CENTRIF centrifugal terms (9). docs/tyre_boundary.md
@@ -34,8 +35,14 @@ bulk::BulkData with_slip_points(const bulk::BulkData& bulk);
 /// `p` assembled from it; the slip points are slip_point_ids(deck.bulk). The centrifugal terms
 /// use the structural mass p.M - p.M_direct. Problems (a slip point that is not an extra point, a grid missing from the p-set) go to
 /// `sink` at the card.
+///
+/// `part_inertia` holds, per part superelement id, the p-set vector of that part's reduced M r_y
+/// (its mass moving laterally as one, ReducedComponent's kLateralInertiaLoadId column mapped onto
+/// the residual) for CENTRIF SE; a CENTRIF SE naming an id not in it is an error at the card.
+using PartLateralInertia = std::map<int, Eigen::VectorXcd>;
 se::SpeedTerms boundary_speed_terms(const bulk::Deck& deck, const bulk::BulkData& bulk,
-                                    const se::DynamicMatrices& p, bulk::DiagnosticSink& sink);
+                                    const se::DynamicMatrices& p, bulk::DiagnosticSink& sink,
+                                    const PartLateralInertia* part_inertia = nullptr);
 
 }  // namespace cvm::tyre
 

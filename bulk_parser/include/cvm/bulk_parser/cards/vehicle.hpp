@@ -34,12 +34,14 @@ struct Tyre {
 };
 
 /// CENTRIF CID GREF G1 G2 ... (THRU ranges): centrifugal terms of the mass at the listed grids,
-/// B[:, phi_z,ref] += -V M r_y (PHYSICS.md (9)).
+/// B[:, phi_z,ref] += -V M r_y (PHYSICS.md (9)). CENTRIF CID GREF SE S1 S2 ...: of all the mass of
+/// the listed part superelements (their reduced M r_y).
 struct Centrif {
   static constexpr std::string_view card_name = "CENTRIF";
   int cid = 0;
   int gref = 0;
-  std::vector<IdRange> ranges;
+  std::vector<IdRange> ranges;        ///< mass grids (the grid form)
+  std::vector<IdRange> superelements;  ///< part superelement ids (the SE form); then ranges is empty
   CardOrigin origin;
   bool operator==(const Centrif&) const = default;
 };
