@@ -19,6 +19,7 @@
 #include "cvm/postproc/nastran_hdf5.hpp"
 #include "cvm/superelements/component_cache.hpp"
 #include "output_files.hpp"
+#include "random_response.hpp"
 #include "sol103.hpp"
 #include "sol108_output.hpp"
 #include "sol111.hpp"
@@ -234,8 +235,7 @@ int run(const RunOptions& o) {
   // speed (speed_sweep.hpp).
   if ((sol == 107 || sol == 110) && (has_rotor_sweep(deck) || has_tyre_sweep(deck))) return run_speed_sweep_command(o.deck, o.out, deck, sol, solution_options(o));
   if (sol == 107 || sol == 110) return run_complex_modes(o, deck, sol, times, start);
-  if (sol == 108) return run_direct_frequency_response(o.deck, o.out, deck, solution_options(o));
-  if (sol == 111) return run_modal_frequency_response(o.deck, o.out, deck, solution_options(o));
+  if (sol == 108 || sol == 111) return run_frequency_response_command(o.deck, o.out, deck, sol, solution_options(o));
   const std::optional<std::string> aero_stage = aeroelastic_stage_name(sol);
   if (sol != 103 && !aero_stage)
     return fail(fmt::format("SOL {} is not supported yet (cvm supports SOL 101, 103, 107, 108, 110 and 111); SOL 145 and 146 run their "

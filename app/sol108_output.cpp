@@ -17,6 +17,7 @@
 #include "f06_pages.hpp"
 #include "part_superelements.hpp"
 #include "point_type.hpp"
+#include "random_response.hpp"
 
 namespace cvm::app {
 namespace {
@@ -180,7 +181,9 @@ OutputFiles frequency_response_files(const bulk::Deck& deck, const FrequencyResp
     }
   }
   OutputFiles files;
-  files.add(stem + ".f06", f06.str());
+  // RANDOM = SID: response PSDs and RMS from these FRFs (random_response.hpp).
+  const std::string random_tables = add_random_response_files(deck, outcome, stem, files);
+  files.add(stem + ".f06", f06.str() + random_tables);
   if (punch.line_number() > 0) files.add(stem + ".pch", pch.str());
   files.add(stem + "_frf.csv", csv(cc, outcome));
   // The displacement of every point, as in the CSV, in the MSC Nastran HDF5 schema.

@@ -36,6 +36,7 @@ const CardRegistry& CardRegistry::standard() {
     register_dynamics_cards(r);
     register_load_cards(r);
     register_vehicle_cards(r);
+    register_random_cards(r);
     register_rotor_cards(r);
     return r;
   }();

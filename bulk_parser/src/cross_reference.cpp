@@ -1,4 +1,5 @@
 #include "cvm/bulk_parser/cross_reference.hpp"
+#include "cards/random_parts.hpp"
 
 #include <fmt/format.h>
 
@@ -86,6 +87,7 @@ void cross_reference_section(const Deck& deck, const BulkData& bulk, DiagnosticS
   index_dynamics_cards(bulk, index, ctx);
   index_load_cards(bulk, index, ctx);
   index_vehicle_cards(bulk, index, ctx);
+  index_random_cards(bulk, index, ctx);
   check_geometry_cards(bulk, ctx);
   check_element_cards(bulk, ctx);
   check_property_cards(bulk, ctx);
@@ -95,6 +97,7 @@ void cross_reference_section(const Deck& deck, const BulkData& bulk, DiagnosticS
   check_dynamics_cards(bulk, ctx);
   check_load_cards(bulk, ctx);
   check_vehicle_cards(bulk, ctx);
+  check_random_cards(bulk, ctx);
   // The PARAMs cvm reads as YES/NO switches: any other value would silently mean the default.
   for (const Param& p : bulk.params)
     if ((p.name == "AUTOSPC" || p.name == "CVMROTI") && p.value1 != "YES" && p.value1 != "NO")

@@ -4,6 +4,7 @@
 
 #include "dynamics_parts.hpp"
 #include "../text_util.hpp"
+#include "random_parts.hpp"
 
 namespace cvm::bulk {
 
@@ -98,6 +99,24 @@ void fields(IO& io, Tabled1& c) {
   }
 }
 
+// TABRND1 (random response PSD, MSC QRG): the TABLED1 layout with FLAT in place of EXTRAP.
+template <class IO>
+void fields(IO& io, Tabrnd1& c) {
+  positive_id(io, 1, "ID", c.id);
+  axis(io, 2, "XAXIS", c.xaxis);
+  axis(io, 3, "YAXIS", c.yaxis);
+  io.optional_integer(4, "FLAT", c.flat);
+  io.check(!c.flat || *c.flat == 0 || *c.flat == 1, 4, "FLAT", "must be 0 or 1");
+  blank_header_fields(io, 5);
+  xy_pairs(io, 9, "f", "g", c.x, c.y);
+  if constexpr (IO::reading)
+    for (std::size_t k = 0; k < c.x.size(); ++k) {
+      io.check(c.x[k] >= 0.0 && (c.xaxis != "LOG" || c.x[k] > 0.0), 9 + 2 * k, "f",
+               "frequencies must be >= 0 (> 0 on a LOG axis)");
+      io.check(c.yaxis != "LOG" || c.y[k] > 0.0, 10 + 2 * k, "g", "g must be > 0 on a LOG axis");
+    }
+}
+
 template <class IO>
 void fields(IO& io, Tabled2& c) {
   positive_id(io, 1, "ID", c.id);
@@ -163,6 +182,8 @@ CVM_GENERIC_WRITER(Tabled2)
 CVM_GENERIC_WRITER(Tabled3)
 CVM_GENERIC_WRITER(Tabled4)
 CVM_GENERIC_WRITER(Tabdmp1)
+
+void tabrnd1_fields(const CardReader& r, Tabrnd1& c) { fields(r, c); }
 
 void register_dynamics_table_cards(CardRegistry& r) {
   r.add("TABLED1", read_generic<Tabled1>, "dynamics");

@@ -13,5 +13,6 @@ void register_superelement_cards(CardRegistry& r);
 void register_dynamics_cards(CardRegistry& r);
 void register_load_cards(CardRegistry& r);
 void register_vehicle_cards(CardRegistry& r);
+void register_random_cards(CardRegistry& r);
 void register_rotor_cards(CardRegistry& r);
 }  // namespace cvm::bulk
