@@ -52,7 +52,7 @@ struct RandomGroup {
 };
 
 struct RandomPlan {
-  bulk::Deck deck;  ///< the deck to solve (ROAD subcases expanded)
+  bulk::Deck deck;  ///< with `expanded`: the deck to solve (ROAD subcases expanded); else empty
   bool expanded = false;
   std::vector<RandomGroup> groups;
   std::vector<std::string> errors;    ///< "file:line: error: ..."

@@ -154,7 +154,7 @@ void add_unit_input(bulk::BulkData& b, const bulk::Road& road, std::size_t k, in
 
 RandomPlan plan_random_response(const bulk::Deck& deck) {
   RandomPlan plan;
-  plan.deck = deck;
+  std::optional<bulk::Deck> copy;  // made only when a ROAD subcase is expanded
   const bulk::CaseControl& cc = deck.case_control;
   const std::vector<const bulk::Subcase*> subs = cc.effective_subcases();
   const bulk::RandomCards cards = bulk::random_cards(deck.bulk);
@@ -250,6 +250,7 @@ RandomPlan plan_random_response(const bulk::Deck& deck) {
     }
     // ROAD: one subcase per wheel.
     any_road = true;
+    if (!copy) copy = deck;
     for (std::size_t k = 0; k < road->wheels.size(); ++k) {
       bulk::Subcase w;
       w.id = next_subcase++;
@@ -257,7 +258,7 @@ RandomPlan plan_random_response(const bulk::Deck& deck) {
       if (s != &cc.global) std::copy_if(s->commands.begin(), s->commands.end(), std::back_inserter(w.commands),
                                         [](const bulk::CaseCommand& c) { return c.name != "DLOAD"; });
       const int load = next_sid++;
-      add_unit_input(plan.deck.bulk, *road, k, load);
+      add_unit_input(copy->bulk, *road, k, load);
       w.commands.push_back(bulk::CaseCommand{"DLOAD", {}, std::to_string(load), r->where});
       w.commands.push_back(bulk::CaseCommand{kMarker, {}, fmt::format("{} {}", s->id, k), r->where});
       w.commands.push_back(bulk::CaseCommand{"RANDOM", {}, std::to_string(sid), r->where});
@@ -267,8 +268,9 @@ RandomPlan plan_random_response(const bulk::Deck& deck) {
     }
   }
   if (any_road && plan.errors.empty()) {
-    plan.deck.case_control.subcases = std::move(expanded);
-    RandomPlan again = plan_random_response(plan.deck);  // the groups, from the marker subcases
+    copy->case_control.subcases = std::move(expanded);
+    RandomPlan again = plan_random_response(*copy);  // the groups, from the marker subcases
+    again.deck = std::move(*copy);
     again.expanded = true;
     return again;
   }

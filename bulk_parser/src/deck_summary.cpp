@@ -4,6 +4,8 @@
 
 #include <map>
 
+#include "cvm/bulk_parser/card_registry.hpp"
+
 namespace cvm::bulk {
 
 bool is_element_card(std::string_view name) {
@@ -21,7 +23,9 @@ DeckSummary summarize(const Deck& deck, const DiagnosticSink& diagnostics) {
     s.grids += b.grids.size();
     for (const auto& sp : b.spoints) s.scalar_points += sp.ids.size();
     for (const auto& ep : b.epoints) s.scalar_points += ep.ids.size();
-    s.unsupported += b.unsupported.size();
+    // The random-response cards are read and checked but kept in `unsupported` (cards/random.hpp).
+    for (const UnsupportedCard& u : b.unsupported)
+      if (!CardRegistry::standard().find(u.name)) ++s.unsupported;
   };
   add(deck.bulk);
   for (const auto& [id, part] : deck.parts) {

@@ -37,10 +37,11 @@ std::vector<RandomCurve> run(const std::string& text) {
     if (e.severity == bulk::Severity::Error) ADD_FAILURE() << bulk::format_diagnostic(e);
   const RandomPlan plan = plan_random_response(r.deck);
   for (const std::string& e : plan.errors) ADD_FAILURE() << e;
-  const FrequencyResponseOutcome out = solve_direct_frequency_response(plan.deck);
+  const bulk::Deck& solved = plan.expanded ? plan.deck : r.deck;  // ROAD: the expanded deck
+  const FrequencyResponseOutcome out = solve_direct_frequency_response(solved);
   for (const std::string& e : out.errors) ADD_FAILURE() << e;
   if (!plan.errors.empty() || !out.ok()) return {};
-  return random_response_curves(plan.deck, plan, out);
+  return random_response_curves(solved, plan, out);
 }
 
 const RandomCurve* find(const std::vector<RandomCurve>& c, int point, int component, const std::string& q) {
