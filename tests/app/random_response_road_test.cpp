@@ -10,7 +10,8 @@
 // * a symmetric two-axle rigid beam on one track: bounce PSD zeros at f = (2n+1) V/(2L), pitch
 //   zeros at f = n V/L (wheelbase filtering |1 +- e^{-i w L/V}|^2), against the closed form;
 // * the same beam through RANDPS/TABRND1 (rear input delayed by RLOAD1 DELAY = L/V) and through
-//   the ROAD card: identical PSDs.
+//   the ROAD card: identical PSDs;
+// * left/right tracks SAME, INDEP and COHER on one axle.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -202,6 +203,39 @@ TEST(RandomRoad, RandpsRouteEqualsTheRoadCard) {
     }
   }
   EXPECT_GT(compared, 1000);
+}
+
+// One axle, left wheel at y = -1 (track L) and right at y = +1 (track R), same x: no delay. With
+// z = H (z_L + z_R)/2 the bounce PSD is |H|^2 G (1 + c)/2 for a track coherence c: SAME (c = 1)
+// twice INDEP (c = 0), COHER gamma = 0.5 gives 3/4 of SAME; the roll of identical tracks is zero.
+std::string axle(const std::string& lr) {
+  return "SOL 108\nCEND\nFREQUENCY = 7\nSPC = 1\nRANDOM = 10\nDISPLACEMENT = ALL\nBEGIN BULK\n"
+         "GRID,10,,0.,0.,0.5,,1256\nGRID,11,,0.,-1.,0.5\nGRID,12,,0.,1.,0.5\n"
+         "GRID,21,,0.,-1.,0.,,12456\nGRID,22,,0.,1.,0.,,12456\n"
+         "CONM2,1,10,,1000.,,,,,+\n+,600.,0.,0.,0.,0.,0.\nRBE2,2,10,123456,11,12\n"
+         "CELAS2,3,1.0e5,11,3,21,3\nCELAS2,4,1.0e5,12,3,22,3\nCDAMP2,5,2.0e3,11,3,21,3\nCDAMP2,6,2.0e3,12,3,22,3\n"
+         "SPC1,1,3,21,22\nFREQ1,7,0.5,0.5,59\nTABLED1,30\n,0.,0.5,100.,0.5,ENDT\n"
+         "ROAD,10,C,,20.,GRID," + lr + "\n,21,L,22,R\nENDDATA\n";
+}
+
+TEST(RandomRoad, LeftRightTrackRelation) {
+  const auto same = run(axle("SAME")), indep = run(axle("INDEP")), coher = run(axle("COHER,30"));
+  const RandomCurve* bs = find(same, 10, 3, "DISPLACEMENT");
+  const RandomCurve* bi = find(indep, 10, 3, "DISPLACEMENT");
+  const RandomCurve* bc = find(coher, 10, 3, "DISPLACEMENT");
+  const RandomCurve* ri = find(indep, 10, 4, "DISPLACEMENT");
+  ASSERT_TRUE(bs && bi && bc && ri);
+  // Identical tracks: no roll (left out as all-zero, or at rounding level).
+  if (const RandomCurve* rs = find(same, 10, 4, "DISPLACEMENT")) {
+    for (std::size_t i = 0; i < rs->psd.size(); ++i) {
+      EXPECT_LT(rs->psd[i], 1e-20 * ri->psd[i]) << rs->f[i];
+    }
+  }
+  for (std::size_t i = 0; i < bs->psd.size(); ++i) {
+    EXPECT_NEAR(bi->psd[i], 0.5 * bs->psd[i], 1e-12 * bs->psd[i]) << bs->f[i];
+    EXPECT_NEAR(bc->psd[i], 0.75 * bs->psd[i], 1e-12 * bs->psd[i]) << bs->f[i];
+    EXPECT_GT(ri->psd[i], 0.0);
+  }
 }
 
 }  // namespace CVM_TEST_NS
