@@ -125,8 +125,9 @@ RandomGroup road_group(const bulk::Deck& deck, const bulk::Road& road, const bul
   return g;
 }
 
-/// Adds the unit road input of wheel `k` as load set `sid`; returns false (with an error) when
-/// the wheel has no road grid to move and no tyre spring to push.
+/// Adds the unit road input Z_r = 1 of wheel `k` as load set `sid`: SPCD + RLOAD1 TYPE DISP on
+/// the road grid's T3, or a RUNOUT E = 1 when the TYRE's road end is ground. The cards carry the
+/// ROAD's origin, so a solver error about them (a road grid not in the SPC set) names its line.
 void add_unit_input(bulk::BulkData& b, const bulk::Road& road, std::size_t k, int sid) {
   const bulk::RoadWheel& w = road.wheels[k];
   std::optional<int> grid;
