@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <sstream>
 
+#include "cvm/studies/iso2631.hpp"
 #include "random_response.hpp"
 
 namespace cvm::app {
@@ -57,17 +60,39 @@ std::string add_random_response_files(const bulk::Deck& deck, const FrequencyRes
   const RandomPlan plan = plan_random_response(deck);
   if (!plan.errors.empty()) throw std::runtime_error(plan.errors.front());
   const std::vector<RandomCurve> curves = random_response_curves(deck, plan, outcome);
-  std::string psd = "subcase,grid,component,quantity,frequency_hz,psd\n";
-  std::string rms = "subcase,grid,component,quantity,f_low,f_high,rms,n0\n";
+  std::string psd = "subcase,grid,component,quantity,frequency_hz,psd,weighting,weighted_psd\n";
+  std::string rms = "subcase,grid,component,quantity,f_low,f_high,rms,n0,weighting,weighted_rms\n";
+  std::string weighted_f06;
   for (const RandomCurve& c : curves) {
-    for (std::size_t i = 0; i < c.f.size(); ++i)
-      psd += fmt::format("{},{},{},{},{:.17g},{:.17g}\n", c.subcase, c.point, c.component, c.quantity, c.f[i], c.psd[i]);
-    rms += fmt::format("{},{},{},{},{:.17g},{:.17g},{:.17g},{:.17g}\n", c.subcase, c.point, c.component, c.quantity,
-                       c.f.empty() ? 0.0 : c.f.front(), c.f.empty() ? 0.0 : c.f.back(), c.rms, c.n0);
+    // ISO 2631-1 comfort weighting of seat accelerations (Table 1: x, y W_d, z W_k; the vehicle
+    // axes x rearward, y right, z up are the seat's up to sign, which |W|^2 ignores).
+    const std::optional<studies::Weighting> w =
+        c.quantity == "ACCELERATION" ? studies::seat_weighting(c.component) : std::nullopt;
+    const std::string name = w ? std::string(studies::weighting_name(*w)) : "";
+    for (std::size_t i = 0; i < c.f.size(); ++i) {
+      psd += fmt::format("{},{},{},{},{:.17g},{:.17g},{},", c.subcase, c.point, c.component, c.quantity, c.f[i],
+                         c.psd[i], name);
+      if (w) psd += fmt::format("{:.17g}", std::pow(studies::weighting_magnitude(*w, c.f[i]), 2) * c.psd[i]);
+      psd += '\n';
+    }
+    rms += fmt::format("{},{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{},", c.subcase, c.point, c.component, c.quantity,
+                       c.f.empty() ? 0.0 : c.f.front(), c.f.empty() ? 0.0 : c.f.back(), c.rms, c.n0, name);
+    if (w && c.f.size() >= 2) {
+      const double a_w = studies::weighted_rms(*w, c.f, c.psd);
+      rms += fmt::format("{:.17g}", a_w);
+      weighted_f06 += fmt::format("      {:8d} {:9d} {:>9}   {:>9}   {:14.6E} {:14.6E}\n", c.subcase, c.point,
+                                  component_name(c.component), name, c.rms, a_w);
+    }
+    rms += '\n';
   }
   files.add(stem + "_psd.csv", std::move(psd));
   files.add(stem + "_rms.csv", std::move(rms));
-  return f06_tables(curves);
+  std::string f06 = f06_tables(curves);
+  if (!weighted_f06.empty())
+    f06 += "\n                   I S O   2 6 3 1 - 1   W E I G H T E D   A C C E L E R A T I O N\n\n"
+           "       SUBCASE  POINT ID  COMPONENT   WEIGHTING      RMS VALUE    WEIGHTED RMS\n" +
+           weighted_f06;
+  return f06;
 }
 
 }  // namespace cvm::app

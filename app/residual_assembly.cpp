@@ -170,33 +170,46 @@ postproc::RealEigenvectors part_interior_vectors(const PartSuperelement& part, c
 }
 
 PartFrequencyResponse part_frequency_response(const PartSuperelement& part, const se::AssembledModel& residual,
-                                              const std::vector<Eigen::VectorXcd>& u_p) {
+                                              const std::vector<Eigen::VectorXcd>& u_p,
+                                              const std::function<bool(int point)>& keep) {
   const se::ReducedComponent& c = part.component;
   PartFrequencyResponse out;
   out.seid = c.seid;
   std::vector<int> grids, scalars;
-  for (const se::ComponentPoint& p : c.recovery_points) (p.scalar ? scalars : grids).push_back(p.id);
+  for (const se::ComponentPoint& p : c.recovery_points)
+    if (!keep || keep(p.id)) (p.scalar ? scalars : grids).push_back(p.id);
   out.dofs = se::DofMap(grids, scalars, {});
   std::vector<std::string> errors;
   const std::vector<int> rows = component_rows(residual, part, errors);
   if (!errors.empty() || c.recovery_dofs.empty()) return out;  // assembly reported them already
+  // The recovery rows of the kept points and where each lands in out.dofs.
+  std::vector<Eigen::Index> kept_rows;
+  std::vector<int> targets;
+  for (std::size_t r = 0; r < c.recovery_dofs.size(); ++r)
+    if (const int k = out.dofs.dof(c.recovery_dofs[r].point, c.recovery_dofs[r].component); k >= 0) {
+      kept_rows.push_back(static_cast<Eigen::Index>(r));
+      targets.push_back(k);
+    }
   const auto n_rows = static_cast<Eigen::Index>(rows.size());
   const auto n_freq = static_cast<Eigen::Index>(u_p.size());
   Eigen::MatrixXcd u_bq(n_rows, n_freq);
   for (Eigen::Index j = 0; j < n_freq; ++j)
     for (Eigen::Index i = 0; i < n_rows; ++i) u_bq(i, j) = u_p[static_cast<std::size_t>(j)](rows[static_cast<std::size_t>(i)]);
   const Eigen::Index nb = c.boundary_size();
-  // Recovery is real and linear: apply it to the real and imaginary parts.
-  const auto recover = [&](const Eigen::MatrixXd& x) {
-    return recover_component(c, x.topRows(nb), x.bottomRows(x.rows() - nb));
+  // PHYSICS.md (6) on the kept rows; recovery is real and linear, so it applies to the real and
+  // imaginary parts alike.
+  const Eigen::MatrixXd psi = c.recovery_psi(kept_rows, Eigen::placeholders::all);
+  const Eigen::MatrixXd phi = c.recovery_phi(kept_rows, Eigen::placeholders::all);
+  const auto recover = [&](const Eigen::MatrixXd& x) -> Eigen::MatrixXd {
+    Eigen::MatrixXd u = psi * x.topRows(nb);
+    if (phi.cols() > 0) u += phi * x.bottomRows(x.rows() - nb);
+    return u;
   };
   const Eigen::MatrixXd re = recover(u_bq.real()), im = recover(u_bq.imag());
   for (Eigen::Index j = 0; j < n_freq; ++j) {
     Eigen::VectorXcd u = Eigen::VectorXcd::Zero(out.dofs.size());
-    for (std::size_t r = 0; r < c.recovery_dofs.size(); ++r) {
-      const int k = out.dofs.dof(c.recovery_dofs[r].point, c.recovery_dofs[r].component);
-      if (k >= 0) u(k) = {re(static_cast<Eigen::Index>(r), j), im(static_cast<Eigen::Index>(r), j)};
-    }
+    for (std::size_t r = 0; r < targets.size(); ++r)
+      u(targets[r]) = {re(static_cast<Eigen::Index>(r), j), im(static_cast<Eigen::Index>(r), j)};
     out.u.push_back(std::move(u));
   }
   return out;

@@ -2,6 +2,7 @@
 // Residual assembly (DESIGN.md pipeline, PHYSICS.md (5)): the residual structure's own elements
 // plus every reduced component, whose [u_b; q] rows land on the residual DOFs its boundary
 // points are connected to and on the scalar points that carry its modal coordinates.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -49,7 +50,11 @@ postproc::RealEigenvectors part_interior_vectors(const PartSuperelement& part, c
 
 /// The frequency response at a part's recovery points from the residual p-set responses `u_p`
 /// (index = g-set index of `residual`), PHYSICS.md (6) applied to the real and imaginary parts.
+/// `keep`, when set, limits the recovery to the points it accepts (the output requests): a part
+/// may hold recovery rows for every grid (its own DISPLACEMENT = ALL, for mode shapes) while a
+/// frequency response prints a few, and recovering them all costs rows x (b + q) per frequency.
 PartFrequencyResponse part_frequency_response(const PartSuperelement& part, const se::AssembledModel& residual,
-                                              const std::vector<Eigen::VectorXcd>& u_p);
+                                              const std::vector<Eigen::VectorXcd>& u_p,
+                                              const std::function<bool(int point)>& keep = {});
 
 }  // namespace cvm::app

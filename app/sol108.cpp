@@ -14,6 +14,7 @@
 #include "deck_lookup.hpp"
 #include "frequency_loads.hpp"
 #include "residual_assembly.hpp"
+#include "sol108_output.hpp"
 #include "speed_response.hpp"
 
 namespace cvm::app {
@@ -184,7 +185,9 @@ void solve_subcase(const bulk::Deck& deck, const bulk::Subcase& sub, FrequencyRe
   }
   if (parts)
     for (const PartSuperelement& part : *parts)
-      if (!part.component.recovery_dofs.empty()) out.parts.push_back(part_frequency_response(part, model, out.u));
+      if (!part.component.recovery_dofs.empty())
+        out.parts.push_back(part_frequency_response(
+            part, model, out.u, [&](int point) { return response_point_requested(cc, sub, point); }));
 }
 
 }  // namespace

@@ -72,22 +72,12 @@ postproc::ComplexVectors part_vectors(const bulk::CaseControl& cc, const bulk::C
   return v;
 }
 
-/// A part point is written (CSV, HDF5) when a DISPLACEMENT, VELOCITY or ACCELERATION request of
-/// the residual subcase selects it: a part may recover every grid for its own reasons.
-bool part_point_requested(const bulk::CaseControl& cc, const FrequencyResponseSubcase& s, int point) {
-  const bulk::Subcase& sub = subcase_named(cc, s.subcase);
-  for (const char* name : {"DISPLACEMENT", "VELOCITY", "ACCELERATION"})
-    if (const bulk::CaseCommand* c = cc.lookup(sub, name); c && c->value != "NONE" && request_selects(cc, *c, point))
-      return true;
-  return false;
-}
-
 /// The part's response restricted to the requested points.
 PartFrequencyResponse requested_part(const bulk::CaseControl& cc, const FrequencyResponseSubcase& s,
                                      const PartFrequencyResponse& r) {
   std::vector<int> grids, scalars;
   for (const se::PointDofs& p : r.dofs.points())
-    if (part_point_requested(cc, s, p.id)) (p.kind == se::PointKind::Grid ? grids : scalars).push_back(p.id);
+    if (response_point_requested(cc, subcase_named(cc, s.subcase), p.id)) (p.kind == se::PointKind::Grid ? grids : scalars).push_back(p.id);
   PartFrequencyResponse out;
   out.seid = r.seid;
   out.dofs = se::DofMap(grids, scalars, {});
@@ -100,12 +90,30 @@ PartFrequencyResponse requested_part(const bulk::CaseControl& cc, const Frequenc
   return out;
 }
 
-/// The CSV rows of one set of points (the residual's, or a part's recovered ones).
-void csv_rows(std::string& out, const FrequencyResponseSubcase& s, const se::DofMap& dofs,
+/// The residual points the CSV and .h5 hold: those the subcase's requests select, or every
+/// point when it has none (the files then still show the whole response).
+std::vector<const se::PointDofs*> requested_residual(const bulk::CaseControl& cc, const FrequencyResponseSubcase& s) {
+  const bulk::Subcase& sub = subcase_named(cc, s.subcase);
+  const bool any = has_response_request(cc, sub);
+  std::vector<const se::PointDofs*> points;
+  for (const se::PointDofs& p : s.dofs.points())
+    if (!any || response_point_requested(cc, sub, p.id)) points.push_back(&p);
+  return points;
+}
+
+std::vector<const se::PointDofs*> all_points(const se::DofMap& dofs) {
+  std::vector<const se::PointDofs*> points;
+  for (const se::PointDofs& p : dofs.points()) points.push_back(&p);
+  return points;
+}
+
+/// The CSV rows of `points` of one set (the residual's, or a part's recovered ones).
+void csv_rows(std::string& out, const FrequencyResponseSubcase& s, const std::vector<const se::PointDofs*>& points,
               const std::vector<Eigen::VectorXcd>& u) {
   for (std::size_t i = 0; i < s.frequencies.size(); ++i)
-    for (const se::PointDofs& p : dofs.points())
-      for (int k = 0; k < p.count; ++k) {
+    for (const se::PointDofs* pp : points)
+      for (int k = 0; k < pp->count; ++k) {
+        const se::PointDofs& p = *pp;
         const Complex z = u[i][p.first + k];
         const auto [mag, phase] = postproc::complex_parts(z, postproc::ComplexForm::MagnitudePhase);
         out += fmt::format("{},{:.9e},{},{},{:.9e},{:.9e},{:.9e},{:.6f}\n", s.subcase, s.frequencies[i], p.id,
@@ -118,16 +126,29 @@ void csv_rows(std::string& out, const FrequencyResponseSubcase& s, const se::Dof
 std::string csv(const bulk::CaseControl& cc, const FrequencyResponseOutcome& outcome) {
   std::string out = "subcase,frequency,point,component,real,imag,magnitude,phase_deg\n";
   for (const FrequencyResponseSubcase& s : outcome.subcases) {
-    csv_rows(out, s, s.dofs, s.u);
+    csv_rows(out, s, requested_residual(cc, s), s.u);
     for (const PartFrequencyResponse& r : s.parts) {
       const PartFrequencyResponse kept = requested_part(cc, s, r);
-      csv_rows(out, s, kept.dofs, kept.u);
+      csv_rows(out, s, all_points(kept.dofs), kept.u);
     }
   }
   return out;
 }
 
 }  // namespace
+
+bool has_response_request(const bulk::CaseControl& cc, const bulk::Subcase& sub) {
+  for (const char* name : {"DISPLACEMENT", "VELOCITY", "ACCELERATION"})
+    if (const bulk::CaseCommand* c = cc.lookup(sub, name); c && c->value != "NONE") return true;
+  return false;
+}
+
+bool response_point_requested(const bulk::CaseControl& cc, const bulk::Subcase& sub, int point) {
+  for (const char* name : {"DISPLACEMENT", "VELOCITY", "ACCELERATION"})
+    if (const bulk::CaseCommand* c = cc.lookup(sub, name); c && c->value != "NONE" && request_selects(cc, *c, point))
+      return true;
+  return false;
+}
 
 bool request_selects(const bulk::CaseControl& cc, const bulk::CaseCommand& c, int point) {
   if (c.value.empty() || c.value == "ALL") return true;
@@ -186,11 +207,25 @@ OutputFiles frequency_response_files(const bulk::Deck& deck, const FrequencyResp
   files.add(stem + ".f06", f06.str() + random_tables);
   if (punch.line_number() > 0) files.add(stem + ".pch", pch.str());
   files.add(stem + "_frf.csv", csv(cc, outcome));
-  // The displacement of every point, as in the CSV, in the MSC Nastran HDF5 schema.
+  // The displacement of the points the CSV holds, in the MSC Nastran HDF5 schema.
   postproc::NastranHdf5Results h5;
   const bulk::CaseCommand all;  // no value: every point
   for (const FrequencyResponseSubcase& s : outcome.subcases) {
-    h5.displacements.push_back(vectors(cc, all, s, postproc::VectorQuantity::Displacement));
+    se::DofMap kept_dofs;
+    {
+      std::vector<int> grids, scalars;
+      for (const se::PointDofs* p : requested_residual(cc, s))
+        (p->kind == se::PointKind::Grid ? grids : scalars).push_back(p->id);
+      kept_dofs = se::DofMap(grids, scalars, {});
+    }
+    std::vector<Eigen::VectorXcd> kept_u;
+    for (const Eigen::VectorXcd& u : s.u) {
+      Eigen::VectorXcd x(kept_dofs.size());
+      for (const se::PointDofs& p : kept_dofs.points())
+        x.segment(p.first, p.count) = u.segment(s.dofs.point(p.id)->first, p.count);
+      kept_u.push_back(std::move(x));
+    }
+    h5.displacements.push_back(vectors(cc, all, s, postproc::VectorQuantity::Displacement, kept_dofs, kept_u));
     for (const PartFrequencyResponse& r : s.parts) {
       const PartFrequencyResponse kept = requested_part(cc, s, r);
       h5.displacements.push_back(part_vectors(cc, all, s, kept, postproc::VectorQuantity::Displacement));

@@ -3,7 +3,8 @@
 // SPCFORCES requests of each subcase (velocity i w u, acceleration -w^2 u; (PHASE) prints
 // magnitude/phase, (SORT2) one table per point), <stem>.pch with the requests that say (PUNCH)
 // (Nastran's punch layout, postproc/punch_writer.hpp; PUNCH without PRINT is not printed), and
-// <stem>_frf.csv with the displacement of every point:
+// <stem>_frf.csv with the displacement of the points the DISPLACEMENT/VELOCITY/ACCELERATION
+// requests select (every residual point when the subcase has none of them):
 // subcase,frequency,point,component,real,imag,magnitude,phase_deg.
 //
 // The writer only needs, per subcase, the complex p-set vectors per frequency: any frequency
@@ -24,6 +25,11 @@ namespace cvm::app {
 
 /// Whether the output request `c` (value ALL, NONE or a SET id) selects `point`.
 bool request_selects(const bulk::CaseControl& cc, const bulk::CaseCommand& c, int point);
+/// Whether `sub` has a DISPLACEMENT, VELOCITY or ACCELERATION request other than NONE.
+bool has_response_request(const bulk::CaseControl& cc, const bulk::Subcase& sub);
+/// Whether one of those requests of `sub` selects `point` (the points the CSV, the .h5 and the
+/// recovery inside parts follow).
+bool response_point_requested(const bulk::CaseControl& cc, const bulk::Subcase& sub, int point);
 
 /// `before_vectors`, when set, prints subcase tables ahead of its vectors (SOL 111's real modes).
 using SubcasePrologue = std::function<void(postproc::F06Writer&, std::size_t subcase_index)>;

@@ -6,6 +6,7 @@
 
 #include "deck_lookup.hpp"
 #include "residual_assembly.hpp"
+#include "sol108_output.hpp"
 #include "sol111_setup.hpp"
 #include "speed_response.hpp"
 
@@ -67,7 +68,8 @@ void solve_subcase(const bulk::Deck& deck, const bulk::Subcase& sub, FrequencyRe
   if (parts)
     for (const PartSuperelement& part : *parts)
       if (!part.component.recovery_dofs.empty())
-        out.parts.push_back(part_frequency_response(part, setup.s.model, out.u));
+        out.parts.push_back(part_frequency_response(part, setup.s.model, out.u,
+                                                    [&](int point) { return response_point_requested(cc, sub, point); }));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include "speed_response.hpp"
 
 #include "residual_assembly.hpp"
+#include "sol108_output.hpp"
 
 #include <fmt/format.h>
 
@@ -176,7 +177,8 @@ void solve_speed_response(const bulk::Deck& deck, const bulk::Subcase& sub, Freq
   if (parts_in)
     for (const PartSuperelement& part : *parts_in)
       if (!part.component.recovery_dofs.empty())
-        out.parts.push_back(part_frequency_response(part, setup.s.model, out.u));
+        out.parts.push_back(part_frequency_response(part, setup.s.model, out.u,
+                                                    [&](int point) { return response_point_requested(cc, sub, point); }));
 }
 
 }  // namespace cvm::app

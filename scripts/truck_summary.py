@@ -5,7 +5,7 @@ cached components, and the wall time of each stage.
 
 usage: truck_summary.py OUT_DIR --seat GRID [--band LO HI]
 
-OUT_DIR is out/truck_4x2 with modes/, complex/, runout/, runout_speed/, variant_soft_cab_mounts/,
+OUT_DIR is out/truck_4x2 with modes/, complex/, runout/, runout_speed/, road/, variant_soft_cab_mounts/,
 logs/ and stage_times.csv as the demo writes them. The run-out decks use a 1 mm amplitude, so the
 accelerations are per mm of run-out. Band values of the fixed-speed FRF: the peak amplitude over
 the band and the RMS over frequency, sqrt(1/(f2 - f1) integral |a(f)|^2 df) (trapezoidal rule).
@@ -101,6 +101,14 @@ def main(argv):
             if s:
                 v, acc = max(s, key=lambda t: t[1])
                 print(f"  {name}: largest {acc:.4g} m/s^2 at {v:.1f} km/h")
+    road = need("road/truck_rms.csv")
+    if road:
+        print("Class B road (ISO 8608, independent tracks), 80 km/h, seat mount acceleration:")
+        for r in rows_of(road):
+            if int(r["grid"]) == a.seat and r["quantity"] == "ACCELERATION" and r["component"] in ("3", "2"):
+                name = "vertical" if r["component"] == "3" else "lateral "
+                w = f", ISO 2631-1 {r['weighting']}-weighted {float(r['weighted_rms']):.4g} m/s^2" if r["weighted_rms"] else ""
+                print(f"  {name}: RMS {float(r['rms']):.4g} m/s^2 over {float(r['f_low']):g}-{float(r['f_high']):g} Hz{w}")
     log = need("logs/run_variant.log")
     if log:
         text = open(log).read()

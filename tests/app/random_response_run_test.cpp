@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <vector>
 
+#include "cvm/studies/iso2631.hpp"
 #include "cvm_run_fixture.hpp"
 
 namespace cvm::app {
@@ -20,6 +22,14 @@ const std::string kModel =
     "GRID,1,,0.,0.,0.,,12456\nGRID,2,,0.,0.,1.,,12456\n"
     "CELAS2,1,1.0e5,1,3,2,3\nCDAMP2,2,1.0e3,1,3,2,3\nCMASS2,3,100.,2,3\nSPC1,1,3,1\n"
     "FREQ1,7,1.,1.,9\n";
+
+/// The comma-separated fields of a CSV line (a trailing empty field is dropped).
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ls(line);
+  for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+  return f;
+}
 
 /// "road.bdf:N": the line of the first occurrence of `card` in `text`.
 std::string line_of(const std::string& text, const std::string& card) {
@@ -43,8 +53,8 @@ TEST_F(RandomRun, RoadDeckWritesPsdRmsAndF06Tables) {
   const std::string psd = cvm::test::slurp(dir_ / "deck" / "out" / "road_psd.csv");
   const std::string rms = cvm::test::slurp(dir_ / "deck" / "out" / "road_rms.csv");
   const std::string f06 = cvm::test::slurp(dir_ / "deck" / "out" / "road.f06");
-  EXPECT_EQ(psd.rfind("subcase,grid,component,quantity,frequency_hz,psd\n", 0), 0u);
-  EXPECT_EQ(rms.rfind("subcase,grid,component,quantity,f_low,f_high,rms,n0\n", 0), 0u);
+  EXPECT_EQ(psd.rfind("subcase,grid,component,quantity,frequency_hz,psd,weighting,weighted_psd\n", 0), 0u);
+  EXPECT_EQ(rms.rfind("subcase,grid,component,quantity,f_low,f_high,rms,n0,weighting,weighted_rms\n", 0), 0u);
   // The road grid's displacement PSD is the road's G_z = 64e-6 * 0.01 * V / f^2 (road_iso8608.md).
   const double gz2 = 64e-6 * 0.01 * 20.0 / 4.0;
   std::istringstream in(psd);
@@ -53,10 +63,41 @@ TEST_F(RandomRun, RoadDeckWritesPsdRmsAndF06Tables) {
   while (std::getline(in, line)) {
     if (line.rfind("1,1,3,DISPLACEMENT,2,", 0) != 0) continue;
     found = true;
-    EXPECT_NEAR(std::stod(line.substr(line.rfind(',') + 1)), gz2, 1e-12 * gz2) << line;
+    const std::vector<std::string> f = fields_of(line);
+    ASSERT_GE(f.size(), 6u) << line;
+    EXPECT_NEAR(std::stod(f[5]), gz2, 1e-12 * gz2) << line;
   }
   EXPECT_TRUE(found) << psd;
   EXPECT_NE(rms.find("1,2,3,ACCELERATION,1,10,"), std::string::npos) << rms;
+  // The mass's vertical acceleration is ISO 2631-1 W_k weighted (seat z): weighted_psd = |W_k|^2 psd
+  // row by row, and weighted_rms its trapezoid integral over the 10 frequencies.
+  std::vector<double> freq, weighted;
+  std::istringstream again(psd);
+  while (std::getline(again, line)) {
+    if (line.rfind("1,2,3,ACCELERATION,", 0) != 0) continue;
+    const std::vector<std::string> f = fields_of(line);
+    ASSERT_EQ(f.size(), 8u) << line;
+    EXPECT_EQ(f[6], "Wk") << line;
+    const double wk = cvm::studies::weighting_magnitude(cvm::studies::Weighting::Wk, std::stod(f[4]));
+    EXPECT_NEAR(std::stod(f[7]), wk * wk * std::stod(f[5]), 1e-12 * std::stod(f[5])) << line;
+    freq.push_back(std::stod(f[4]));
+    weighted.push_back(std::stod(f[7]));
+  }
+  ASSERT_EQ(freq.size(), 10u);
+  double integral = 0.0;
+  for (std::size_t i = 1; i < freq.size(); ++i) integral += 0.5 * (weighted[i] + weighted[i - 1]) * (freq[i] - freq[i - 1]);
+  std::istringstream rows(rms);
+  bool weighted_row = false;
+  while (std::getline(rows, line)) {
+    if (line.rfind("1,2,3,ACCELERATION,", 0) != 0) continue;
+    const std::vector<std::string> f = fields_of(line);
+    ASSERT_EQ(f.size(), 10u) << line;
+    EXPECT_EQ(f[8], "Wk");
+    EXPECT_NEAR(std::stod(f[9]), std::sqrt(integral), 1e-10 * std::sqrt(integral)) << line;
+    weighted_row = true;
+  }
+  EXPECT_TRUE(weighted_row) << rms;
+  EXPECT_NE(f06.find("I S O   2 6 3 1 - 1   W E I G H T E D"), std::string::npos);
   EXPECT_NE(f06.find("R A N D O M   R E S P O N S E   ( P S D F )"), std::string::npos);
   EXPECT_NE(f06.find("X Y - O U T P U T   S U M M A R Y   ( A U T O   O R   P S D F )"), std::string::npos);
 }
@@ -67,10 +108,8 @@ double rms_of(const std::string& csv, const std::string& key) {
   std::string line;
   while (std::getline(in, line))
     if (line.rfind(key, 0) == 0) {
-      std::vector<std::string> f;
-      std::stringstream ls(line);
-      for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-      return f.size() == 8 ? std::stod(f[6]) : -1.0;
+      const std::vector<std::string> f = fields_of(line);
+      return f.size() >= 8 ? std::stod(f[6]) : -1.0;
     }
   return -1.0;
 }

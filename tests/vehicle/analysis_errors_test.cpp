@@ -57,6 +57,40 @@ TEST_F(AnalysisErrors, ModalDampingMustBeAFractionOfCritical) {
   EXPECT_NE(e.find("analysis.modal_damping: must be a fraction of critical in [0, 1)"), std::string::npos) << e;
 }
 
+TEST_F(AnalysisErrors, RoadClassAndTracksAreChecked) {
+  EXPECT_NE(error_of("road_class = \"K\"\n", "road").find("analysis.road_class: must be an ISO 8608 class letter A to H"),
+            std::string::npos);
+  EXPECT_NE(error_of("road_tracks = \"coherent\"\n", "road").find("analysis.road_tracks: must be \"same\""),
+            std::string::npos);
+  EXPECT_NE(error_of("road_hz = [0.5, 0.2, 0.1]\n", "road").find("analysis.road_hz: needs [first, last, step]"),
+            std::string::npos);
+}
+
+TEST_F(AnalysisErrors, RoadAnalysisDrivesEveryTyre) {
+  BuildOptions o;
+  o.analysis = "road";
+  const BuiltVehicle v = build_vehicle(load_description(truck() / "truck.toml"), o);
+  EXPECT_NE(v.deck.find("RANDOM = 8"), std::string::npos);
+  EXPECT_NE(v.deck.find("SPEED = 80 KMH"), std::string::npos);
+  const std::size_t road = v.deck.find("\nROAD");
+  ASSERT_NE(road, std::string::npos);
+  const std::string card = v.deck.substr(road + 1, 160);
+  EXPECT_NE(card.find("INDEP"), std::string::npos) << card;
+  // Four tyres, two on each track.
+  int left = 0, right = 0;
+  for (std::size_t i = card.find('\n'); i != std::string::npos && i < card.size(); i = card.find('\n', i + 1)) {
+    const std::string line = card.substr(i + 1, card.find('\n', i + 1) - i - 1);
+    if (line.empty() || (line[0] != ' ' && line[0] != '+' && line[0] != '*')) break;
+    for (std::size_t f = 8; f + 8 <= line.size() + 8 && f < line.size(); f += 8) {
+      const std::string field = line.substr(f, 8);
+      if (field.find('L') != std::string::npos) ++left;
+      if (field.find('R') != std::string::npos) ++right;
+    }
+  }
+  EXPECT_EQ(left, 2) << card;
+  EXPECT_EQ(right, 2) << card;
+}
+
 TEST_F(AnalysisErrors, EveryAnalysisBuildsWithTheDefaults) {
   for (const std::string& a : analysis_names()) {
     BuildOptions o;

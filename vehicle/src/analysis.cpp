@@ -13,7 +13,8 @@ namespace cvm::vehicle {
 namespace {
 
 // Case-control and bulk ids of the analysis cards.
-constexpr int kBasisMethod = 2, kComplexMethod = 3, kFrequencies = 4, kRunout = 5, kSpeeds = 6, kDamping = 7;
+constexpr int kBasisMethod = 2, kComplexMethod = 3, kFrequencies = 4, kRunout = 5, kSpeeds = 6, kDamping = 7,
+              kRoad = 8;
 constexpr int kWheelSet = 22;
 
 std::string solution_of(const std::string& name) {
@@ -29,6 +30,9 @@ std::string subtitle_of(const AnalysisSettings& a) {
   if (a.name == "campbell") return fmt::format("COMPLEX MODES {:g} TO {:g} KM/H", a.speed_min_kmh, a.speed_max_kmh);
   if (a.name == "runout") return fmt::format("RUN-OUT FREQUENCY RESPONSE AT {:g} KM/H", a.speed_kmh);
   if (a.name == "runout_direct") return fmt::format("RUN-OUT DIRECT FREQUENCY RESPONSE AT {:g} KM/H", a.speed_kmh);
+  if (a.name == "road")
+    return fmt::format("ISO 8608 CLASS {} ROAD AT {:g} KM/H, {} TRACKS", a.road_class, a.speed_kmh,
+                       a.road_tracks == "same" ? "IDENTICAL" : "INDEPENDENT");
   return fmt::format("SPEED-CONSISTENT RUN-OUT RESPONSE {:g} TO {:g} KM/H", a.speed_min_kmh, a.speed_max_kmh);
 }
 
@@ -44,8 +48,8 @@ const TyreRef& excited_tyre(const AnalysisSettings& a, const std::vector<TyreRef
 }  // namespace
 
 const std::vector<std::string>& analysis_names() {
-  static const std::vector<std::string> names{"modes", "complex", "campbell", "runout", "runout_direct",
-                                              "runout_speed"};
+  static const std::vector<std::string> names{"modes",         "complex",      "campbell", "runout",
+                                              "runout_direct", "runout_speed", "road"};
   return names;
 }
 
@@ -68,6 +72,16 @@ AnalysisSettings read_analysis(const Source& s, const std::string& name) {
   a.runout_wheel = s.text_or("runout_wheel", a.runout_wheel);
   a.runout_mm = s.positive_or("runout_mm", a.runout_mm);
   a.runout_order = s.integer_or("runout_order", a.runout_order, 1);
+  a.road_class = s.text_or("road_class", a.road_class);
+  if (a.road_class.size() != 1 || a.road_class[0] < 'A' || a.road_class[0] > 'H')
+    s.fail("road_class", "must be an ISO 8608 class letter A to H");
+  a.road_tracks = s.text_or("road_tracks", a.road_tracks);
+  if (a.road_tracks != "same" && a.road_tracks != "independent")
+    s.fail("road_tracks", "must be \"same\" (one profile under both tracks) or \"independent\"");
+  const std::array<double, 3> road = s.vec3_or("road_hz", {a.road_min, a.road_max, a.road_step});
+  a.road_min = road[0], a.road_max = road[1], a.road_step = road[2];
+  if (!(a.road_min > 0 && a.road_max > a.road_min && a.road_step > 0))
+    s.fail("road_hz", "needs [first, last, step] in Hz with 0 < first < last and step > 0");
   a.structural_damping = s.number_or("structural_damping", a.structural_damping);
   if (a.structural_damping < 0) s.fail("structural_damping", "must be >= 0");
   a.modal_damping = s.number_or("modal_damping", a.modal_damping);
@@ -103,7 +117,8 @@ AnalysisDeck analysis_deck(const AnalysisSettings& a, const std::string& title, 
   // slip states, which are not in the real modes).
   s += fmt::format("  METHOD = {}\n", modes ? 1 : kBasisMethod);
   if (a.name == "complex" || a.name == "campbell") s += fmt::format("  CMETHOD = {}\n", kComplexMethod);
-  if (a.name == "complex" || a.name == "runout" || a.name == "runout_direct")
+  const bool road = a.name == "road";
+  if (a.name == "complex" || a.name == "runout" || a.name == "runout_direct" || road)
     s += fmt::format("  SPEED = {:g} KMH\n", a.speed_kmh);
   if (modal && a.modal_damping > 0) s += fmt::format("  SDAMPING = {}\n", kDamping);
   if (a.name == "campbell" || a.name == "runout_speed") s += fmt::format("  SPEED(LIST) = {}\n", kSpeeds);
@@ -115,6 +130,14 @@ AnalysisDeck analysis_deck(const AnalysisSettings& a, const std::string& title, 
     s += fmt::format("  DLOAD = {}\n  SET {} = {}", kRunout, kWheelSet, t.wheel_centre);
     s += cab_seat > 0 ? fmt::format(", {}\n", cab_seat) : "\n";
     s += fmt::format("  DISPLACEMENT(PHASE) = {0}\n  ACCELERATION(PHASE,PRINT,PUNCH) = {0}\n", kWheelSet);
+  } else if (road) {
+    // The road under every tyre (one unit-input subcase per wheel, docs/random_response.md); the
+    // seat's acceleration PSD (a residual grid in the unreduced deck).
+    if (tyres.empty())
+      throw VehicleError("--analysis road needs TYRE cards (tyre_cards = true): the road drives the tyres");
+    s += fmt::format("  FREQUENCY = {}\n  RANDOM = {}\n", kFrequencies, kRoad);
+    if (cab_seat > 0) s += fmt::format("  SET {0} = {1}\n  ACCELERATION = {0}\n", kWheelSet, cab_seat);
+    else s += "  ACCELERATION = ALL\n";
   } else {
     s += "  DISPLACEMENT = ALL\n";
   }
@@ -142,6 +165,18 @@ AnalysisDeck analysis_deck(const AnalysisSettings& a, const std::string& title, 
   if (a.name == "runout" || a.name == "runout_direct") {
     const int n = static_cast<int>(std::lround((a.frf_max - a.frf_min) / a.frf_step));
     append_card(b, "FREQ1", {kFrequencies, a.frf_min, a.frf_step, n});
+  }
+  if (road) {
+    const int n = static_cast<int>(std::lround((a.road_max - a.road_min) / a.road_step));
+    append_card(b, "FREQ1", {kFrequencies, a.road_min, a.road_step, n});
+    // ROAD SID CLASS TABLE V KIND LR TCOH, then (TYRE id, track) pairs; V blank: the SPEED.
+    std::vector<Field> fields{kRoad, a.road_class, Field(), Field(), "TYRE", a.road_tracks == "same" ? "SAME" : "INDEP",
+                              Field(), Field()};
+    for (const TyreRef& t : tyres) {
+      fields.emplace_back(t.tid);
+      fields.emplace_back(t.side == "right" ? "R" : "L");
+    }
+    append_card(b, "ROAD", fields);
   }
   if (frf) {
     // RUNOUT SID TID ORDER E PHASE RE (RE blank: the tyre's loaded radius), E in m.
