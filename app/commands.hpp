@@ -9,6 +9,7 @@ void add_run_command(CLI::App& app);
 void add_reduce_command(CLI::App& app);
 void add_expand_command(CLI::App& app);
 void add_vehicle_command(CLI::App& app);
+void add_study_command(CLI::App& app);
 
 void set_exit_code(int code);
 int exit_code();

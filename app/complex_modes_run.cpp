@@ -46,7 +46,7 @@ DynamicParts reduce_dynamic_parts(const bulk::Deck& deck, StageTimes& times, con
                                   std::vector<std::string>& errors, std::vector<std::string>& warnings) {
   DynamicParts out;
   if (!has_superelements(deck)) return out;
-  out.outcome = reduce_parts(deck, times, options.cache_dir, options.deck_dir);
+  out.outcome = reduce_parts(deck, times, options.cache_dir, options.deck_dir, std::nullopt, options.memory);
   warnings.insert(warnings.end(), out.outcome.warnings.begin(), out.outcome.warnings.end());
   errors.insert(errors.end(), out.outcome.errors.begin(), out.outcome.errors.end());
   for (const PartSuperelement& p : out.outcome.parts) out.reports.push_back(component_report(p));

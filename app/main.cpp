@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   cvm::app::add_reduce_command(app);
   cvm::app::add_expand_command(app);
   cvm::app::add_vehicle_command(app);
+  cvm::app::add_study_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

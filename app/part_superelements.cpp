@@ -15,6 +15,7 @@
 #include "cvm/superelements/assembler.hpp"
 #include "cvm/superelements/component_cache.hpp"
 #include "cvm/superelements/content_hash.hpp"
+#include "component_memory.hpp"
 #include "cvm/superelements/load_vectors.hpp"
 #include "eigen_method.hpp"
 #include "external_superelements.hpp"
@@ -247,8 +248,8 @@ std::optional<se::ReducedComponent> reduce_part(const bulk::Deck& deck, const Pa
 
 /// The component of `plan`: from the cache when its content hash is there, else reduced (and
 /// stored). Fills `part.component`, `reused` and the cache notes.
-bool obtain_component(const bulk::Deck& deck, const PartPlan& plan, const std::filesystem::path& cache_dir,
-                      PartSuperelement& part, PartsOutcome& out) {
+bool obtain_component_uncached(const bulk::Deck& deck, const PartPlan& plan, const std::filesystem::path& cache_dir,
+                               PartSuperelement& part, PartsOutcome& out) {
   std::optional<SubcaseModes> fresh_table;
   const std::string hash = se::component_content_hash(*plan.bulk, plan.options_text);
   std::optional<se::ComponentCache> cache;
@@ -277,6 +278,35 @@ bool obtain_component(const bulk::Deck& deck, const PartPlan& plan, const std::f
     if (!stored.ok)
       out.warnings.push_back(fmt::format("SUPERELEMENT {}: the reduction was not cached: {}", plan.seid, stored.message));
   }
+  return true;
+}
+
+/// obtain_component_uncached behind the in-memory layer: a part whose content is in `memory` is
+/// copied from there (no hash, no file read); one obtained otherwise is remembered.
+bool obtain_component(const bulk::Deck& deck, const PartPlan& plan, const std::filesystem::path& cache_dir,
+                      PartSuperelement& part, PartsOutcome& out, ComponentMemory* memory) {
+  if (!memory) return obtain_component_uncached(deck, plan, cache_dir, part, out);
+  if (const RememberedComponent* e = memory->find(plan.seid, plan.options_text, *plan.bulk)) {
+    part.component = e->component;
+    part.fixed_interface = e->fixed_interface;
+    part.notes = e->notes;
+    part.cache_file = e->cache_file;
+    part.reused = part.from_memory = true;
+    return true;
+  }
+  const auto t0 = Clock::now();
+  if (!obtain_component_uncached(deck, plan, cache_dir, part, out)) return false;
+  RememberedComponent e;
+  e.seid = plan.seid;
+  e.options_text = plan.options_text;
+  e.bulk = *plan.bulk;
+  e.component = part.component;
+  e.fixed_interface = part.fixed_interface;
+  e.notes = part.notes;
+  e.cache_file = part.cache_file;
+  e.from_disk = part.reused;
+  e.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  memory->add(std::move(e));
   return true;
 }
 
@@ -332,7 +362,7 @@ bool has_superelements(const bulk::Deck& deck) {
 }
 
 PartsOutcome reduce_parts(const bulk::Deck& deck, StageTimes& times, const std::filesystem::path& cache_dir,
-                          const std::filesystem::path& deck_dir, std::optional<int> only) {
+                          const std::filesystem::path& deck_dir, std::optional<int> only, ComponentMemory* memory) {
   PartsOutcome out;
   const auto t0 = Clock::now();
   bulk::DiagnosticSink sink;
@@ -349,7 +379,7 @@ PartsOutcome reduce_parts(const bulk::Deck& deck, StageTimes& times, const std::
     part.bulk = plan->bulk;
     part.spc_id = plan->spc_id;
     part.mpc_id = plan->mpc_id;
-    if (!obtain_component(deck, *plan, cache_dir, part, out)) break;
+    if (!obtain_component(deck, *plan, cache_dir, part, out, memory)) break;
     const se::ReducedComponent& c = part.component;
     for (const se::ComponentPoint& p : c.boundary_points) part.connections.push_back({p.id, plan->to_residual.at(p.id)});
     for (int i = 0; i < c.mode_count(); ++i) {

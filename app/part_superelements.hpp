@@ -35,7 +35,8 @@ struct PartSuperelement {
   std::vector<std::string> notes;
   std::vector<int> recovery_points;  ///< interior points whose displacements are printed
   double seconds = 0.0;
-  bool reused = false;             ///< read from the reduction cache instead of reduced
+  bool reused = false;             ///< read from the reduction cache (or memory) instead of reduced
+  bool from_memory = false;        ///< taken from the in-memory layer (component_memory.hpp)
   bool external = false;           ///< SEBULK EXTERNAL: read from its .cvmse file
   std::filesystem::path cache_file;  ///< the cache entry used or written (empty: no cache)
   /// The part's bulk data and the SPC/MPC sets of its subcase (static interior recovery
@@ -58,9 +59,11 @@ int automatic_modal_point(int seid, int mode);
 /// Reduces every part of the deck, or reads its reduction from the cache in `cache_dir` (empty:
 /// no cache) when its content hash is there. Stops at the first part with errors.
 /// SEBULK EXTERNAL superelements are read from their .cvmse files (external_superelements.hpp),
-/// relative to `deck_dir`. `only`: reduce that part alone (cvm reduce --se n).
+/// relative to `deck_dir`. `only`: reduce that part alone (cvm reduce --se n). `memory`: reductions
+/// kept in memory for the process (component_memory.hpp), looked up before the cache.
 PartsOutcome reduce_parts(const bulk::Deck& deck, StageTimes& times, const std::filesystem::path& cache_dir,
-                          const std::filesystem::path& deck_dir, std::optional<int> only = std::nullopt);
+                          const std::filesystem::path& deck_dir, std::optional<int> only = std::nullopt,
+                          ComponentMemory* memory = nullptr);
 
 /// The fixed-interface eigenvalue table stored in a component (labelled SUPERELEMENT seid).
 SubcaseModes fixed_interface_table(const se::ReducedComponent& component, int subcase_id);

@@ -161,7 +161,7 @@ Sol103Outcome run_sol103(const bulk::Deck& deck, StageTimes& times, const Sol103
   PartsOutcome parts;
   std::optional<int> residual_label;
   if (has_superelements(deck)) {
-    parts = reduce_parts(deck, times, options.cache_dir, options.deck_dir);
+    parts = reduce_parts(deck, times, options.cache_dir, options.deck_dir, std::nullopt, options.memory);
     out.warnings.insert(out.warnings.end(), parts.warnings.begin(), parts.warnings.end());
     out.errors = parts.errors;
     if (!out.ok()) return out;

@@ -58,8 +58,13 @@ struct ComponentReport {
 };
 
 /// Options of the SOL 103 driver.
+class ComponentMemory;
+
 struct Sol103Options {
   std::filesystem::path cache_dir;  ///< reduction cache of part superelements; empty: none
+  /// In-memory reductions in front of the cache (component_memory.hpp; `cvm study run`); none
+  /// when null.
+  ComponentMemory* memory = nullptr;
   std::filesystem::path deck_dir = ".";  ///< folder of the deck (external superelement files)
   /// Mode shapes written to <stem>_modes.vtu (0: all). Issue 8 asks for "the first 20 mode shapes";
   /// the f06, CSV and JSON keep every mode.
