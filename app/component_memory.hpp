@@ -33,6 +33,13 @@ struct RememberedComponent {
 
 class ComponentMemory {
  public:
+  /// When set, the interior recovery rows a variant receives are cut to these points (the
+  /// responses' points): recovering every point of a DISPLACEMENT = ALL part subcase at every
+  /// frequency is most of a variant's time otherwise. The content hash, and so the disk cache
+  /// entry, is the full one.
+  std::optional<std::vector<int>> keep_recovery_points;
+  /// `c` with its recovery rows cut to keep_recovery_points (unchanged when unset).
+  void trim(se::ReducedComponent& c) const;
   /// The entry of this part content, or nullptr (counts a use when found).
   RememberedComponent* find(int seid, const std::string& options_text, const bulk::BulkData& bulk);
   RememberedComponent& add(RememberedComponent entry);

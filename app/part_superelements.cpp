@@ -300,11 +300,13 @@ bool obtain_component(const bulk::Deck& deck, const PartPlan& plan, const std::f
   e.seid = plan.seid;
   e.options_text = plan.options_text;
   e.bulk = *plan.bulk;
-  e.component = part.component;
+  e.component = std::move(part.component);
   e.fixed_interface = part.fixed_interface;
   e.notes = part.notes;
   e.cache_file = part.cache_file;
   e.from_disk = part.reused;
+  memory->trim(e.component);
+  part.component = e.component;  // the first variant sees what the others will
   e.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   memory->add(std::move(e));
   return true;

@@ -12,6 +12,7 @@
 #include "cvm/studies/sampling.hpp"
 #include "cvm/superelements/component_cache.hpp"
 #include "rotor_terms.hpp"
+#include "study_base.hpp"
 #include "study_override.hpp"
 #include "study_variant.hpp"
 #include "tyre_sweep.hpp"
@@ -101,7 +102,7 @@ StudyRunOutcome run_study(const StudyRunOptions& o, std::ostream& log, std::ostr
     return fail(fmt::format("the base deck {} has {} error(s); nothing was run", spec.base.string(),
                             read.diagnostics.error_count()));
   }
-  const bulk::Deck& base = read.deck;
+  bulk::Deck& base = read.deck;
   const double read_seconds = since(t0);
   if (!base.executive.sol) return fail(fmt::format("the base deck {} has no SOL statement", spec.base.string()));
   const int sol = *base.executive.sol;
@@ -114,7 +115,10 @@ StudyRunOutcome run_study(const StudyRunOptions& o, std::ostream& log, std::ostr
   fs::create_directories(out_dir, ec);
   if (ec) return fail(fmt::format("{}: cannot create the output folder ({})", out_dir.string(), ec.message()));
 
+  // Solve only what the responses read (study_base.hpp).
+  const std::vector<std::string> base_notes = restrict_frequencies(base, spec.responses);
   ComponentMemory memory;
+  memory.keep_recovery_points = response_points(spec.responses);
   Sol103Options options;
   options.cache_dir = o.no_cache ? fs::path() : o.cache ? *o.cache : se::default_component_cache_dir();
   options.deck_dir = spec.base.parent_path().empty() ? fs::path(".") : spec.base.parent_path();
@@ -125,6 +129,7 @@ StudyRunOutcome run_study(const StudyRunOptions& o, std::ostream& log, std::ostr
                      "base deck read in {:.3f} s\n",
                      o.study.string(), spec.name, n, spec.base.string(), sol, spec.parameters.size(),
                      spec.responses.size(), read_seconds);
+  for (const std::string& note : base_notes) log << "  " << note << "\n";
   studies::StudyTable& table = out.table;
   for (const studies::Parameter& p : spec.parameters) table.parameter_names.push_back(p.name);
   for (const studies::Response& r : spec.responses) table.response_names.push_back(r.name);
