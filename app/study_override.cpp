@@ -139,7 +139,7 @@ std::string set_field_number(T& card, int number, double value, bool integer_fie
     if (k > 1 && (k - 1) % 8 == 0) out += "\n+";
     out += "," + fields[k];
   }
-  bulk::ReadResult r = bulk::read_deck_text("(study override)", "BEGIN BULK\n" + out + "\nENDDATA\n", ".");
+  bulk::ReadResult r = bulk::read_deck_text("(study override)", out + "\n", ".");
   const std::vector<T>& back = bulk::table<T>(r.deck.bulk);
   if (r.diagnostics.has_errors() || back.size() != 1) {
     std::string why;
