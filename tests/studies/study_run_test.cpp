@@ -5,10 +5,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <complex>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "../app/cantilever_parts_decks.hpp"
+#include "study_override.hpp"
 #include "study_run.hpp"
 
 namespace CVM_TEST_NS {
@@ -138,6 +141,74 @@ TEST(StudyRun, PartSuperelementStudyReducesEachPartOnce) {
     EXPECT_NE(r.log.find("SUPERELEMENT " + std::to_string(seid) + ": reused from memory"), std::string::npos) << r.log;
     EXPECT_NE(r.log.find("by 3 variant(s)"), std::string::npos) << r.log;
   }
+}
+
+/// A 1-DOF SOL 111 deck (k, m = 2, PARAM,G, unit RLOAD1 of 5 N at 0.5, 1, 2, 3 Hz): one mode, so
+/// the modal response is exact, u(f) = F / |k (1 + i G) - w^2 m|. The study varies G (PARAM)
+/// and k (CELAS2) on a grid; the peak of u in [0.9, 1.1] Hz and the trapezoidal RMS of w^2 u over
+/// [0.5, 2] Hz are computed here from the closed form.
+TEST(StudyRun, FrfResponsesFollowTheClosedFormOverParamAndSpring) {
+  StudyFiles f("frf");
+  f.write("frf.bdf",
+          "SOL 111\nCEND\nSPC = 1\nMETHOD = 1\nFREQUENCY = 2\nDLOAD = 3\nDISPLACEMENT = ALL\nBEGIN BULK\n"
+          "PARAM,G,0.02\nGRID,1,,0.,0.,0.\nSPC1,1,23456,1\nCELAS2,10,1000.,1,1\nCONM2,20,1,,2.0\nEIGRL,1,,,1\n"
+          "FREQ,2,0.5,1.0,2.0,3.0\nRLOAD1,3,4,,,5\nDAREA,4,1,1,5.0\nTABLED1,5\n,0.,1.,100.,1.,ENDT\nENDDATA\n");
+  const fs::path study = f.write(
+      "study.toml",
+      "[study]\nname = \"frf\"\nbase = \"frf.bdf\"\n[[parameter]]\nname = \"G\"\ncard = \"PARAM\"\nvalues = [0.01, 0.1]\n"
+      "[[parameter]]\nname = \"k\"\ncard = \"CELAS2\"\nid = 10\nfield = \"K\"\nvalues = [500.0, 2000.0]\n"
+      "[[response]]\nname = \"u_peak\"\ntype = \"frf_peak\"\nquantity = \"displacement\"\ngrid = 1\ncomponent = 1\n"
+      "band = [0.9, 1.1]\n[[response]]\nname = \"a_rms\"\ntype = \"frf_rms\"\nquantity = \"acceleration\"\ngrid = 1\n"
+      "component = 1\nband = [0.5, 2.0]\n");
+  const Ran r = run(study, f.dir);
+  ASSERT_EQ(r.outcome.exit_code, cvm::app::kStudyOk) << r.log << r.progress;
+  ASSERT_EQ(r.outcome.table.rows.size(), 4u);
+  for (const auto& row : r.outcome.table.rows) {
+    const double g = row.parameters[0], k = row.parameters[1];
+    auto u = [&](double hz) {
+      const double w = 2 * std::numbers::pi * hz;
+      return 5.0 / std::abs(std::complex<double>(k - w * w * 2.0, g * k));
+    };
+    auto a2 = [&](double hz) { return std::pow(std::pow(2 * std::numbers::pi * hz, 2) * u(hz), 2); };
+    const double rms = std::sqrt((0.5 * (a2(0.5) + a2(1.0)) * 0.5 + 0.5 * (a2(1.0) + a2(2.0)) * 1.0) / 1.5);
+    EXPECT_NEAR(row.responses[0], u(1.0), 1e-12 * u(1.0)) << g << " " << k;
+    EXPECT_NEAR(row.responses[1], rms, 1e-12 * rms) << g << " " << k;
+  }
+  // The 3 Hz frequency is outside both bands and is not solved.
+  EXPECT_NE(r.log.find("3 of its 4 frequencies"), std::string::npos) << r.log;
+}
+
+TEST(StudyOverride, NamedAndNumberedFieldsAndSpeed) {
+  cvm::bulk::ReadResult read = cvm::bulk::read_deck_text(
+      "t.bdf", "SOL 110\nCEND\nSUBCASE 1\n  SPEED = 80 KMH\nBEGIN BULK\nPBUSH,501,K,1.,2.,3.,4.,5.,6.\n,B,0.,0.,7.\nENDDATA\n", ".");
+  ASSERT_FALSE(read.diagnostics.has_errors());
+  cvm::bulk::Deck& deck = read.deck;
+  cvm::studies::Parameter p;
+  p.name = "k3";
+  p.card = "PBUSH";
+  p.id = 501;
+  p.field = "K3";
+  EXPECT_EQ(cvm::app::apply_override(deck, p, 33.0), "");
+  p.field = "B3";
+  EXPECT_EQ(cvm::app::apply_override(deck, p, 77.0), "");
+  // Field 4 of the first line (PBUSH PID "K" K1 K2: K2).
+  p.field.clear();
+  p.field_number = 5;
+  EXPECT_EQ(cvm::app::apply_override(deck, p, 22.0), "");
+  const cvm::bulk::Pbush& b = deck.bulk.pbushes.at(0);
+  EXPECT_DOUBLE_EQ((*b.k)[2], 33.0);
+  EXPECT_DOUBLE_EQ((*b.k)[1], 22.0);
+  EXPECT_DOUBLE_EQ((*b.b)[2], 77.0);
+  p.field_number.reset();
+  p.field = "K9";
+  EXPECT_NE(cvm::app::apply_override(deck, p, 1.0).find("PBUSH has no field K9"), std::string::npos);
+  cvm::studies::Parameter v;
+  v.name = "v";
+  v.kind = cvm::studies::ParameterKind::Speed;
+  v.speed_unit = "m/s";
+  v.speed_scale = 3.6;
+  EXPECT_EQ(cvm::app::apply_override(deck, v, 25.0), "");
+  EXPECT_EQ(deck.case_control.subcases.at(0).find("SPEED")->value, "90 KMH");
 }
 
 }  // namespace CVM_TEST_NS
