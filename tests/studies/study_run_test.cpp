@@ -180,7 +180,7 @@ TEST(StudyRun, FrfResponsesFollowTheClosedFormOverParamAndSpring) {
 
 TEST(StudyOverride, NamedAndNumberedFieldsAndSpeed) {
   cvm::bulk::ReadResult read = cvm::bulk::read_deck_text(
-      "t.bdf", "SOL 110\nCEND\nSUBCASE 1\n  SPEED = 80 KMH\nBEGIN BULK\nPBUSH,501,K,1.,2.,3.,4.,5.,6.\n,B,0.,0.,7.\nENDDATA\n", ".");
+      "t.bdf", "SOL 110\nCEND\nSUBCASE 1\n  SPEED = 80 KMH\nBEGIN BULK\nPBUSH,501,K,1.,2.,3.,4.,5.,6.\n,,B,0.,0.,7.\nENDDATA\n", ".");
   ASSERT_FALSE(read.diagnostics.has_errors());
   cvm::bulk::Deck& deck = read.deck;
   cvm::studies::Parameter p;
