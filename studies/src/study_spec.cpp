@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -78,6 +79,16 @@ class Section {
   const std::filesystem::path& file_;
 };
 
+/// Column names: letters, digits, '_' and '-' (CSV header, HDF5 dataset names), not the
+/// table's own columns.
+void check_column_name(const Section& s, const std::string& name) {
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+      s.fail("name", fmt::format("'{}': use letters, digits, '_' and '-' only (it names a table column)", name));
+  for (const char* reserved : {"index", "status", "error", "INDEX", "STATUS", "ERROR", "SECONDS"})
+    if (name == reserved) s.fail("name", fmt::format("'{}' is a column of the table itself", name));
+}
+
 std::filesystem::path resolve(const std::filesystem::path& file, const std::string& p) {
   const std::filesystem::path path(p);
   if (path.is_absolute()) return path;
@@ -89,6 +100,7 @@ Parameter read_parameter(const Section& s) {
   Parameter p;
   p.where = s.where();
   p.name = s.required_text("name");
+  check_column_name(s, p.name);
   const bool card = s.has("card"), speed = s.has("speed");
   if (card == speed) s.fail(card ? "speed" : "card", "give either card (with id and field, or PARAM with name) or speed");
   if (speed) {
@@ -136,6 +148,7 @@ Response read_response(const Section& s) {
   Response r;
   r.where = s.where();
   r.name = s.required_text("name");
+  check_column_name(s, r.name);
   const std::string type = s.required_text("type");
   if (type == "frf_peak") r.kind = ResponseKind::FrfPeak;
   else if (type == "frf_rms") r.kind = ResponseKind::FrfRms;
@@ -233,7 +246,12 @@ StudySpec parse_study(const std::string& text, const std::filesystem::path& file
   for (std::size_t i = 0; i < responses->size(); ++i) {
     const toml::table* t = (*responses)[i].as_table();
     if (!t) throw StudyError(fmt::format("{}: response {}: must be a table", file.string(), i + 1));
-    spec.responses.push_back(read_response(Section(*t, fmt::format("response[{}].", i + 1), file)));
+    const Section section(*t, fmt::format("response[{}].", i + 1), file);
+    spec.responses.push_back(read_response(section));
+    for (const Parameter& p : spec.parameters)
+      if (p.name == spec.responses.back().name) section.fail("name", "repeats a parameter's name");
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.responses[j].name == spec.responses[i].name) section.fail("name", "repeats an earlier response's name");
   }
   return spec;
 }
