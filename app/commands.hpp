@@ -11,6 +11,7 @@ void add_expand_command(CLI::App& app);
 void add_vehicle_command(CLI::App& app);
 void add_road_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
+void add_study_command(CLI::App& app);
 
 void set_exit_code(int code);
 int exit_code();

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   cvm::app::add_vehicle_command(app);
   cvm::app::add_road_command(app);
   cvm::app::add_fit_command(app);
+  cvm::app::add_study_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
