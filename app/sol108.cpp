@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/SparseLU>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -11,6 +10,7 @@
 #include "cvm/superelements/assembler.hpp"
 #include "cvm/superelements/dynamic_matrices.hpp"
 #include "complex_modes_run.hpp"
+#include "complex_sparse_lu.hpp"
 #include "deck_lookup.hpp"
 #include "frequency_loads.hpp"
 #include "residual_assembly.hpp"
@@ -123,33 +123,43 @@ void solve_subcase(const bulk::Deck& deck, const bulk::Subcase& sub, FrequencyRe
   Sparse hold(out.d_size, out.d_size);
   for (int k : null_dofs) hold.insert(k, k) = 1.0;
   out.held_dofs = static_cast<int>(null_dofs.size());
-  Eigen::SparseLU<Sparse> lu;
-  bool analyzed = false;
+  ComplexSparseLu lu;  // one symbolic analysis (the union pattern of K, M, B, K4), a numeric LU per frequency
+  Eigen::VectorXcd u_d;
+  const auto dof_list = [&](const std::vector<int>& columns) {
+    std::string names;
+    for (std::size_t k = 0; k < columns.size() && k < 10; ++k)
+      names += (k ? ", " : "") + p.dofs.describe(d.d_dofs[static_cast<std::size_t>(columns[k])]);
+    return names + (columns.size() > 10 ? ", ..." : "");
+  };
   for (double f : list.f) {
     const double w = 2.0 * std::numbers::pi * f;
     Sparse a = stiffness - (w * w) * d.M + Complex(0.0, w) * d.B + hold;
     a.makeCompressed();
-    if (!analyzed) {
-      lu.analyzePattern(a);  // the union pattern of K, M, B, K4: the same at every frequency
-      analyzed = true;
-    }
-    lu.factorize(a);
-    if (lu.info() != Eigen::Success) {
-      // Name the DOFs whose column is all zero at this frequency (e.g. a free mass at 0 Hz).
-      std::string empty;
-      int count = 0;
+    const ComplexSparseLu::Status status = lu.factorize(a);
+    if (status != ComplexSparseLu::Status::Ok) {
+      // Name the DOFs whose column is all zero at this frequency (e.g. a free mass at 0 Hz), else
+      // the columns where the LU met an exact zero pivot (a mechanism, an undamped mode at f).
+      std::vector<int> empty;
       for (int k = 0; k < a.outerSize(); ++k) {
         bool any = false;
         for (Sparse::InnerIterator it(a, k); it; ++it) any = any || it.value() != Complex(0.0, 0.0);
-        if (!any && count++ < 10) empty += (empty.empty() ? "" : ", ") + p.dofs.describe(d.d_dofs[k]);
+        if (!any) empty.push_back(k);
       }
-      errors.push_back(fmt::format("error: SUBCASE {}: the dynamic stiffness is singular at {} Hz ({}); no "
-                                   "results were computed",
-                                   out.subcase, f,
-                                   count > 0 ? fmt::format("{} DOF(s) have an all-zero column there: {}{}; "
-                                                           "constrain them or use PARAM,AUTOSPC,YES",
-                                                           count, empty, count > 10 ? ", ..." : "")
-                                             : "an unconstrained undamped mode there, or a mechanism"));
+      std::string why;
+      if (status == ComplexSparseLu::Status::Failed)
+        why = lu.message();
+      else if (!empty.empty())
+        why = fmt::format("{} DOF(s) have an all-zero column there: {}; constrain them or use PARAM,AUTOSPC,YES",
+                          empty.size(), dof_list(empty));
+      else if (!lu.zero_pivots().empty())
+        why = fmt::format("a zero pivot at {}: an unconstrained undamped mode there, or a mechanism",
+                          dof_list(lu.zero_pivots()));
+      else
+        why = "an unconstrained undamped mode there, or a mechanism";
+      errors.push_back(fmt::format("error: SUBCASE {}: the dynamic stiffness is {} at {} Hz ({}); no results were "
+                                   "computed",
+                                   out.subcase, status == ComplexSparseLu::Status::Failed ? "not factorized" : "singular",
+                                   f, why));
       out.u.clear();
       return;
     }
@@ -173,7 +183,8 @@ void solve_subcase(const bulk::Deck& deck, const bulk::Subcase& sub, FrequencyRe
         out.u.clear();
         return;
       }
-    out.u.push_back(phi * lu.solve(p_d) + u_known);
+    lu.solve(p_d, u_d);
+    out.u.push_back(phi * u_d + u_known);
     if (spc_forces) {
       // q_s = Phi_s^T (A_pp u_p - P): the force the constraint applies to hold each s-set DOF.
       const Eigen::VectorXcd q_s = phi_s.transpose() * (a_p * out.u.back() - p_p);

@@ -73,5 +73,16 @@ TEST_F(Sol108Run, SingularDynamicStiffnessNamesTheDofs) {
   EXPECT_NE(r.err.find("singular at 0 Hz"), std::string::npos) << r.err;
 }
 
+TEST_F(Sol108Run, SingularWithoutAZeroColumnNamesTheZeroPivot) {
+  // Two masses joined by one spring, nothing to ground, at 0 Hz: A = K has rank 1 but no zero
+  // column, so the LU's zero pivot (on SPOINT 1 or 2) is what the message can name.
+  deck("float.bdf", "SOL 108\nCEND\nDLOAD = 40\nFREQUENCY = 7\nBEGIN BULK\nSPOINT,1,2\nCMASS2,1,1.,1\n"
+                    "CMASS2,2,1.,2\nCELAS2,3,1000.,1,,2\nPARAM,AUTOSPC,NO\nDAREA,5,2,,1.\nRLOAD1,40,5,,,1.\n"
+                    "FREQ,7,0.\nENDDATA\n");
+  const CvmResult r = cvm("run float.bdf --out ../out");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("singular at 0 Hz (a zero pivot at SPOINT "), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace cvm::test

@@ -1,0 +1,54 @@
+#pragma once
+// The complex sparse LU of a frequency sweep (SOL 108, issue 6 build item 3): UMFPACK
+// (umfpack_zl_*, 64-bit indices, packed complex values) with the symbolic analysis (fill-reducing
+// ordering) of the first matrix kept and reused for every later matrix of the same pattern, so a
+// frequency only costs a numeric factorization. bench/RESULTS.md measured UMFPACK 4.7x faster than
+// Eigen::SparseLU per factorization on the 100k-DOF plate, with 2.35x less fill.
+#include <complex>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace cvm::app {
+
+class ComplexSparseLu {
+ public:
+  enum class Status { Ok, Singular, Failed };
+
+  ComplexSparseLu() = default;
+  ComplexSparseLu(const ComplexSparseLu&) = delete;
+  ComplexSparseLu& operator=(const ComplexSparseLu&) = delete;
+  ~ComplexSparseLu();
+
+  /// Numeric factorization of the square, compressed A. The symbolic analysis is done on the
+  /// first call and again only when A's pattern differs from the analysed one. Singular: a zero
+  /// pivot (zero_pivots() names its columns); Failed: any other UMFPACK error (message()).
+  Status factorize(const Eigen::SparseMatrix<std::complex<double>>& A);
+  /// x = A^-1 b with the last Ok factorization (UMFPACK's iterative refinement on A).
+  void solve(const Eigen::VectorXcd& b, Eigen::VectorXcd& x) const;
+
+  /// Columns of A (0-based) whose pivot was exactly zero in the last Singular factorization.
+  [[nodiscard]] const std::vector<int>& zero_pivots() const { return zero_pivots_; }
+  /// UMFPACK's status of the last failed call, in words.
+  [[nodiscard]] std::string message() const;
+  /// How many symbolic analyses were done (1 for a sweep of one pattern).
+  [[nodiscard]] int analyses() const { return analyses_; }
+
+ private:
+  bool same_pattern(const Eigen::SparseMatrix<std::complex<double>>& A) const;
+  void release_numeric();
+  void release_symbolic();
+
+  std::vector<std::int64_t> col_ptr_, row_ind_;  // the analysed pattern, UMFPACK's long indices
+  std::vector<std::complex<double>> values_;     // the factorized values (the refinement reads A)
+  void* symbolic_ = nullptr;
+  void* numeric_ = nullptr;
+  std::vector<int> zero_pivots_;
+  std::int64_t status_ = 0;
+  int analyses_ = 0;
+};
+
+}  // namespace cvm::app
