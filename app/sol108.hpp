@@ -3,8 +3,9 @@
 // the d-set of the SPC/MPC sets (reduce_to_d), the load P(f) of DLOAD = n at each frequency of
 // FREQUENCY = n (frequency_loads.hpp), and per frequency the solve
 //   [-w^2 M + i w B + K + i K4] u = P,   w = 2 pi f,   (PHYSICS.md (1))
-// where K4 already holds G K of PARAM,G and the element GE K_e. One sparse LU per frequency; the
-// pattern analysis (ordering) is done once per subcase and reused across the sweep.
+// where K4 already holds G K of PARAM,G and the element GE K_e. One sparse LU per frequency
+// (UMFPACK, complex_sparse_lu.hpp); the pattern analysis (ordering) is done once per subcase and
+// reused across the sweep.
 // Enforced motion (RLOAD TYPE DISP/VELO/ACCE on SPCD DOFs) is solved by partitioning: u_s is
 // prescribed, the d-set load becomes P_d - A_ds(w) u_s with A = K + i K4 - w^2 M + i w B, and
 // u_p = Phi u_d + Phi_s u_s. SPCFORCES gives q_s = A_sp u_p - P_s on the s-set.

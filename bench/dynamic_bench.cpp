@@ -1,14 +1,17 @@
 // Dynamic-solution benchmarks of issue 6 on the generated plate (dynamic_plate_deck.hpp).
 // BM_DirectFrf/nx/nfreq: SOL 108, app::solve_direct_frequency_response on the read deck (its
-//   assembly, d-set reduction, one Eigen::SparseLU analysis and nfreq factorizations + solves).
+//   assembly, d-set reduction, one UMFPACK symbolic analysis (app::ComplexSparseLu) and nfreq
+//   numeric factorizations + solves; Eigen::SparseLU before 2026-12-15).
 //   The sweep cost per frequency is the difference of two nfreq values.
 // BM_DirectFactor/nx/solver: one factorization of the SOL 108 dynamic stiffness
 //   A = K + i K4 - w^2 M + i w B at 20 Hz (built as sol108.cpp builds it): solver 0 the
 //   Eigen::SparseLU of sol108.cpp (COLAMD), solver 1 UMFPACK (umfpack_zi, default control:
 //   AMD/COLAMD ordering, BLAS-3 frontal matrices), with a second numeric factorization at 21 Hz on
 //   the same symbolic analysis (what a sweep would repeat); solver 2 MUMPS complex symmetric
-//   LDL^T (SYM = 2; A = A^T here), solver 3 MUMPS LU (SYM = 0), when zmumps_seq is found. Each
-//   with the backward error of one solve.
+//   LDL^T (SYM = 2; A = A^T here), solver 3 MUMPS LU (SYM = 0), when zmumps_seq is found,
+//   solver 4 app::ComplexSparseLu (sol108.cpp's UMFPACK zl: analysis + factorization at 20 Hz,
+//   then the numeric-only refactorization at 21 Hz that each sweep frequency costs). Each with
+//   the backward error of one solve.
 // BM_DirectSweepUmfpack/nx/nfreq: sol108.cpp's frequency loop with UMFPACK (not its assembly).
 // BM_ModalFrf/nx/modes/nfreq: SOL 111, app::solve_modal_frequency_response (real modes of the
 //   plate, EIGRL ND = modes, h-set projection, the frequency loop with the CDAMP2 making B_hh full).
@@ -35,6 +38,7 @@
 #ifdef CVM_BENCH_ZMUMPS
 #include "zmumps_factor.hpp"
 #endif
+#include "complex_sparse_lu.hpp"
 #include "sol108.hpp"
 #include "sol111.hpp"
 
@@ -109,7 +113,7 @@ void BM_DirectFrf(benchmark::State& state) {
   state.counters["peak_MiB"] = peak_rss_mib();
 }
 BENCHMARK(BM_DirectFrf)->ArgNames({"nx", "nfreq"})->Unit(benchmark::kSecond)->Iterations(1)
-    ->Args({130, 1})->Args({130, 5})->Args({130, 200})->Args({60, 1})->Args({60, 20})
+    ->Args({130, 1})->Args({130, 5})->Args({130, 100})->Args({130, 200})->Args({60, 1})->Args({60, 20})
     ->Args({60, 200});
 
 void BM_DirectFactor(benchmark::State& state) {
@@ -124,7 +128,19 @@ void BM_DirectFactor(benchmark::State& state) {
   double analyze = 0.0, factor = 0.0, refactor = 0.0, solve = 0.0, fill = 0.0;
   double analyze_cpu = 0.0, factor_cpu = 0.0, refactor_cpu = 0.0, solve_cpu = 0.0;
   for (auto _ : state) {
-    if (state.range(1) >= 2) {
+    if (state.range(1) == 4) {
+      cvm::app::ComplexSparseLu lu;
+      Stopwatch t;
+      if (lu.factorize(a) != cvm::app::ComplexSparseLu::Status::Ok) return state.SkipWithError(lu.message().c_str());
+      t.stop(factor, factor_cpu);  // analysis + numeric factorization
+      t = Stopwatch();
+      lu.solve(b, x);
+      t.stop(solve, solve_cpu);
+      t = Stopwatch();  // the next frequency: the kept analysis, a numeric factorization only
+      if (lu.factorize(a2) != cvm::app::ComplexSparseLu::Status::Ok) return state.SkipWithError(lu.message().c_str());
+      t.stop(refactor, refactor_cpu);
+      state.counters["analyses"] = lu.analyses();
+    } else if (state.range(1) >= 2) {
 #ifdef CVM_BENCH_ZMUMPS
       const auto run = cvm::bench::zmumps_solve<Stopwatch>(a, state.range(1) == 2 ? 2 : 0, b, x);
       if (!run.error.empty()) return state.SkipWithError(run.error.c_str());
@@ -197,7 +213,7 @@ void BM_DirectFactor(benchmark::State& state) {
   state.counters["peak_MiB"] = peak_rss_mib();
 }
 BENCHMARK(BM_DirectFactor)->ArgNames({"nx", "solver"})->Unit(benchmark::kSecond)->Iterations(1)
-    ->ArgsProduct({{130, 60}, {0, 1, 2, 3}});
+    ->ArgsProduct({{130, 60}, {0, 1, 2, 3, 4}});
 
 /// The SOL 108 sweep of sol108.cpp with UMFPACK in place of Eigen::SparseLU: one symbolic analysis,
 /// then per frequency A(w) built as sol108.cpp builds it, a numeric factorization and a solve. The
