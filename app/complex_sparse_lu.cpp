@@ -4,6 +4,10 @@
 #include <fmt/format.h>
 #include <umfpack.h>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <limits>
 #include <type_traits>
 
@@ -113,6 +117,20 @@ std::string ComplexSparseLu::message() const {
     case UMFPACK_ERROR_invalid_matrix: return "UMFPACK: invalid matrix (not square, empty or not compressed)";
     default: return fmt::format("UMFPACK status {}", status_);
   }
+}
+
+KeepFreedMemory::KeepFreedMemory() {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_MAX, 0);                  // large blocks from the heap, reusable after free
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);      // keep up to 1 GiB of free heap top
+#endif
+}
+
+KeepFreedMemory::~KeepFreedMemory() {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_MAX, 65536);              // glibc's DEFAULT_MMAP_MAX
+  mallopt(M_TRIM_THRESHOLD, 128 * 1024);   // glibc's DEFAULT_TRIM_THRESHOLD
+#endif
 }
 
 }  // namespace cvm::app

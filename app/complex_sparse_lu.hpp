@@ -51,4 +51,18 @@ class ComplexSparseLu {
   int analyses_ = 0;
 };
 
+/// While alive, glibc's malloc keeps freed memory for reuse instead of returning it to the kernel
+/// (no mmap for large blocks, no trimming of the heap top). A sweep frees and reallocates a factor
+/// of the same size at every frequency (~0.4 GiB at 100k DOF); returned to the kernel, each
+/// frequency page-faults it in again (bench/RESULTS.md: ~30 % of the sweep's CPU in the kernel,
+/// half the CPU at 21k DOF without it). The settings are restored to glibc's defaults on exit.
+/// Nothing happens on other C libraries.
+class KeepFreedMemory {
+ public:
+  KeepFreedMemory();
+  KeepFreedMemory(const KeepFreedMemory&) = delete;
+  KeepFreedMemory& operator=(const KeepFreedMemory&) = delete;
+  ~KeepFreedMemory();
+};
+
 }  // namespace cvm::app

@@ -123,6 +123,7 @@ void solve_subcase(const bulk::Deck& deck, const bulk::Subcase& sub, FrequencyRe
   Sparse hold(out.d_size, out.d_size);
   for (int k : null_dofs) hold.insert(k, k) = 1.0;
   out.held_dofs = static_cast<int>(null_dofs.size());
+  const KeepFreedMemory keep_factor_memory;  // the factor is reallocated at every frequency
   ComplexSparseLu lu;  // one symbolic analysis (the union pattern of K, M, B, K4), a numeric LU per frequency
   Eigen::VectorXcd u_d;
   const auto dof_list = [&](const std::vector<int>& columns) {

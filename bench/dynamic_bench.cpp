@@ -113,7 +113,7 @@ void BM_DirectFrf(benchmark::State& state) {
   state.counters["peak_MiB"] = peak_rss_mib();
 }
 BENCHMARK(BM_DirectFrf)->ArgNames({"nx", "nfreq"})->Unit(benchmark::kSecond)->Iterations(1)
-    ->Args({130, 1})->Args({130, 5})->Args({130, 100})->Args({130, 200})->Args({60, 1})->Args({60, 20})
+    ->Args({130, 1})->Args({130, 5})->Args({130, 20})->Args({130, 100})->Args({130, 200})->Args({60, 1})->Args({60, 20})
     ->Args({60, 200});
 
 void BM_DirectFactor(benchmark::State& state) {
@@ -129,6 +129,7 @@ void BM_DirectFactor(benchmark::State& state) {
   double analyze_cpu = 0.0, factor_cpu = 0.0, refactor_cpu = 0.0, solve_cpu = 0.0;
   for (auto _ : state) {
     if (state.range(1) == 4) {
+      const cvm::app::KeepFreedMemory keep;  // as sol108.cpp's sweep: the refactorization reuses the memory
       cvm::app::ComplexSparseLu lu;
       Stopwatch t;
       if (lu.factorize(a) != cvm::app::ComplexSparseLu::Status::Ok) return state.SkipWithError(lu.message().c_str());
