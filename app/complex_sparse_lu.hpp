@@ -55,7 +55,8 @@ class ComplexSparseLu {
 /// (no mmap for large blocks, no trimming of the heap top). A sweep frees and reallocates a factor
 /// of the same size at every frequency (~0.4 GiB at 100k DOF); returned to the kernel, each
 /// frequency page-faults it in again (bench/RESULTS.md: ~30 % of the sweep's CPU in the kernel,
-/// half the CPU at 21k DOF without it). The settings are restored to glibc's defaults on exit.
+/// half the CPU at 21k DOF without it). Over 200 frequencies at 100k DOF the gain fades (the heap
+/// fragments; RESULTS.md). The settings are restored to glibc's defaults on exit.
 /// Nothing happens on other C libraries.
 class KeepFreedMemory {
  public:
