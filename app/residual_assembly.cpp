@@ -198,8 +198,8 @@ PartFrequencyResponse part_frequency_response(const PartSuperelement& part, cons
   const Eigen::Index nb = c.boundary_size();
   // PHYSICS.md (6) on the kept rows; recovery is real and linear, so it applies to the real and
   // imaginary parts alike.
-  const Eigen::MatrixXd psi = c.recovery_psi(kept_rows, Eigen::placeholders::all);
-  const Eigen::MatrixXd phi = c.recovery_phi(kept_rows, Eigen::placeholders::all);
+  const Eigen::MatrixXd psi = c.recovery_psi(kept_rows, Eigen::all);
+  const Eigen::MatrixXd phi = c.recovery_phi(kept_rows, Eigen::all);
   const auto recover = [&](const Eigen::MatrixXd& x) -> Eigen::MatrixXd {
     Eigen::MatrixXd u = psi * x.topRows(nb);
     if (phi.cols() > 0) u += phi * x.bottomRows(x.rows() - nb);

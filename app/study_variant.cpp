@@ -2,11 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <optional>
 
+#include "cvm/studies/iso2631.hpp"
+#include "random_response.hpp"
 #include "rotor_terms.hpp"
 #include "sol101.hpp"
 #include "sol107.hpp"
@@ -87,6 +91,29 @@ std::string frf_value(const FrequencyResponseOutcome& o, const Response& r, doub
                      r.component);
 }
 
+bool is_road(const Response& r) { return r.kind == ResponseKind::RoadRms || r.kind == ResponseKind::RoadWeightedRms; }
+
+/// RMS, or ISO 2631-1 weighted RMS (seat axes: 1, 2 W_d, 3 W_k), of the random-response PSD of
+/// the response's grid, component and quantity, over the deck's frequency list (as <stem>_rms.csv).
+std::string road_value(const std::vector<RandomCurve>& curves, const Response& r, double& value) {
+  const char* quantity = r.quantity == studies::FrfQuantity::Acceleration ? "ACCELERATION"
+                         : r.quantity == studies::FrfQuantity::Velocity   ? "VELOCITY"
+                                                                          : "DISPLACEMENT";
+  for (const RandomCurve& c : curves) {
+    if (c.point != r.grid || c.component != r.component || c.quantity != quantity) continue;
+    if (r.kind == ResponseKind::RoadRms) {
+      value = c.rms;
+      return {};
+    }
+    const std::optional<studies::Weighting> w = studies::seat_weighting(c.component);
+    if (!w || c.f.size() < 2) return fmt::format("response {}: no ISO 2631-1 seat weighting for component {}", r.name, c.component);
+    value = studies::weighted_rms(*w, c.f, c.psd);
+    return {};
+  }
+  return fmt::format("response {}: grid {} component {} has no {} PSD (request it in the RANDOM subcase; a component "
+                     "whose PSD is zero everywhere is left out)", r.name, r.grid, r.component, quantity);
+}
+
 /// The oscillating root (imag > 0) nearest in frequency to `target`.
 const postproc::ComplexRoot* nearest_root(const postproc::ComplexEigenSummary& t, double target) {
   const postproc::ComplexRoot* best = nullptr;
@@ -128,6 +155,11 @@ std::string response_solution_error(const Response& r, int sol, bool speed_sweep
       if ((sol == 107 || sol == 110) && speed_sweep) return {};
       return fmt::format("{}: response {}: min_damping needs a SOL 107 or 110 base deck with SPEED(LIST) = n (or RMETHOD)",
                          r.where, r.name);
+    case ResponseKind::RoadRms:
+    case ResponseKind::RoadWeightedRms:
+      if (sol == 108 || sol == 111) return {};
+      return fmt::format("{}: response {}: a road response needs a SOL 108 or 111 base deck with RANDOM = n (this one is "
+                         "SOL {})", r.where, r.name, sol);
     case ResponseKind::StaticDeflection:
       if (sol == 101) return {};
       return fmt::format("{}: response {}: static_deflection needs a SOL 101 base deck (this one is SOL {})", r.where,
@@ -152,12 +184,25 @@ VariantResult solve_variant(const bulk::Deck& deck, const std::vector<Response>&
     const int sol = deck.executive.sol.value_or(0);
     StageTimes times;
     if (sol == 108 || sol == 111) {
+      const bool random = std::any_of(responses.begin(), responses.end(), is_road);
+      // A ROAD deck solves its expanded form (one unit-input subcase per wheel).
+      std::optional<RandomPlan> plan;
+      if (random) {
+        plan = plan_random_response(deck);
+        if (!plan->errors.empty()) throw std::runtime_error(joined(plan->errors));
+      }
+      const bulk::Deck& solved = plan && plan->expanded ? plan->deck : deck;
       FrequencyResponseOutcome frf;
-      if (sol == 111) frf = solve_modal_frequency_response(deck, options).frf;
-      else frf = solve_direct_frequency_response(deck, options);
+      if (sol == 111) frf = solve_modal_frequency_response(solved, options).frf;
+      else frf = solve_direct_frequency_response(solved, options);
       if (!frf.ok()) throw std::runtime_error(joined(frf.errors));
-      for (std::size_t i = 0; i < responses.size(); ++i)
-        if (std::string e = frf_value(frf, responses[i], out.responses[i]); !e.empty()) problems.push_back(e);
+      std::vector<RandomCurve> curves;
+      if (plan) curves = random_response_curves(solved, *plan, frf);
+      for (std::size_t i = 0; i < responses.size(); ++i) {
+        const std::string e = is_road(responses[i]) ? road_value(curves, responses[i], out.responses[i])
+                                                    : frf_value(frf, responses[i], out.responses[i]);
+        if (!e.empty()) problems.push_back(e);
+      }
     } else if ((sol == 107 || sol == 110) && (has_rotor_sweep(deck) || has_tyre_sweep(deck))) {
       std::vector<std::string> errors;
       const std::optional<SpeedSweepSpec> spec = has_rotor_sweep(deck) ? rotor_sweep(deck, errors) : tyre_sweep(deck, errors);

@@ -156,10 +156,13 @@ Response read_response(const Section& s) {
   else if (type == "mode_damping") r.kind = ResponseKind::ModeDamping;
   else if (type == "min_damping") r.kind = ResponseKind::MinDamping;
   else if (type == "static_deflection") r.kind = ResponseKind::StaticDeflection;
-  else s.fail("type", fmt::format("'{}' is not frf_peak, frf_rms, mode_frequency, mode_damping, min_damping or "
-                                  "static_deflection", type));
+  else if (type == "road_rms") r.kind = ResponseKind::RoadRms;
+  else if (type == "road_weighted_rms") r.kind = ResponseKind::RoadWeightedRms;
+  else s.fail("type", fmt::format("'{}' is not frf_peak, frf_rms, mode_frequency, mode_damping, min_damping, "
+                                  "static_deflection, road_rms or road_weighted_rms", type));
   const bool frf = r.kind == ResponseKind::FrfPeak || r.kind == ResponseKind::FrfRms;
-  if (frf || r.kind == ResponseKind::StaticDeflection) {
+  const bool road = r.kind == ResponseKind::RoadRms || r.kind == ResponseKind::RoadWeightedRms;
+  if (frf || road || r.kind == ResponseKind::StaticDeflection) {
     const auto g = s.integer("grid");
     if (!g || *g <= 0) s.fail("grid", "missing or not a positive grid id");
     r.grid = static_cast<int>(*g);
@@ -167,17 +170,21 @@ Response read_response(const Section& s) {
     if (!c || *c < 0 || *c > 6) s.fail("component", "missing or not 0-6");
     r.component = static_cast<int>(*c);
   }
-  if (frf) {
+  if (frf || road) {
     const std::string q = s.text("quantity").value_or("acceleration");
     if (q == "acceleration") r.quantity = FrfQuantity::Acceleration;
     else if (q == "velocity") r.quantity = FrfQuantity::Velocity;
     else if (q == "displacement") r.quantity = FrfQuantity::Displacement;
     else s.fail("quantity", fmt::format("'{}' is not acceleration, velocity or displacement", q));
+  }
+  if (frf) {
     const std::vector<double> band = s.numbers("band");
     if (band.size() != 2 || !(band[0] >= 0 && band[0] < band[1])) s.fail("band", "must be [f1, f2] Hz with 0 <= f1 < f2");
     r.f1 = band[0];
     r.f2 = band[1];
   }
+  if (r.kind == ResponseKind::RoadWeightedRms && (r.component < 1 || r.component > 3))
+    s.fail("component", "a weighted road RMS needs a translation 1-3 (ISO 2631-1 seat axes: 1, 2 W_d, 3 W_k)");
   if (r.kind == ResponseKind::ModeFrequency || r.kind == ResponseKind::ModeDamping) {
     const std::optional<double> near = s.number("near_hz");
     if (!near || !(*near > 0)) s.fail("near_hz", "missing or not > 0 (the tracked mode's frequency at the first variant)");

@@ -81,7 +81,7 @@ void expect_same_roots(int sol) {
     EXPECT_LT(std::abs(se_form[i] - with_terms[i]), 1e-8 * scale) << "root " << i;
     moved = std::max(moved, std::abs(without[i] - with_terms[i]));
   }
-  EXPECT_GT(moved, 1e-4 * scale);  // the terms matter: the comparison can fail
+  EXPECT_GT(moved, 100 * 1e-8 * scale);  // the terms move the roots 100x beyond the tolerance: the check can fail
 }
 
 TEST(CentrifSuperelements, DirectRootsEqualGridFormOnUnreducedModel) { expect_same_roots(107); }

@@ -128,7 +128,8 @@ TEST_F(SuperelementCache, ReducedLoadVectorIsTheStaticallyEquivalentBoundaryLoad
   const se::ComponentFileResult file = se::read_component_file(dir_ / "deck" / "part2.cvmse");
   ASSERT_TRUE(file.ok()) << file.message;
   const se::ReducedComponent& c = file.component;
-  ASSERT_EQ(c.load_ids, std::vector<int>{7});
+  // Load set 7, then the lateral inertia column every reduction stores (CENTRIF SE).
+  ASSERT_EQ(c.load_ids, (std::vector<int>{7, se::kLateralInertiaLoadId}));
   ASSERT_EQ(c.loads.rows(), c.size());
   for (int i = 0; i < c.boundary_size(); ++i) {
     const se::ComponentDof& d = c.boundary_dofs[static_cast<std::size_t>(i)];

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../app/cantilever_parts_decks.hpp"
+#include "cvm/studies/iso2631.hpp"
 #include "study_override.hpp"
 #include "study_run.hpp"
 
@@ -176,6 +177,47 @@ TEST(StudyRun, FrfResponsesFollowTheClosedFormOverParamAndSpring) {
   }
   // The 3 Hz frequency is outside both bands and is not solved.
   EXPECT_NE(r.log.find("3 of its 4 frequencies"), std::string::npos) << r.log;
+}
+
+// A mass m on a spring k and damper c over an enforced road grid (ROAD, class B, V = 20 m/s):
+// the mass acceleration per road displacement is H = -w^2 (k + i w c) / (k - w^2 m + i w c), the
+// road PSD G_z(f) = G_d(n0) n0^2 V / f^2 (road_iso8608.md), so the study's road_rms is the
+// trapezoid sqrt(sum |H|^2 G_z df) on the deck's frequency list and road_weighted_rms the same
+// with |W_k(f)|^2 (ISO 2631-1 vertical; the weighting itself is checked in iso2631_test.cpp).
+TEST(StudyRun, RoadRmsResponsesFollowTheClosedFormOverTheSpring) {
+  StudyFiles f("road");
+  f.write("road.bdf",
+          "SOL 108\nCEND\nFREQUENCY = 7\nSPC = 1\nACCELERATION = ALL\nRANDOM = 4\nBEGIN BULK\n"
+          "GRID,1,,0.,0.,0.,,12456\nGRID,2,,0.,0.,1.,,12456\nCELAS2,1,1.0e5,1,3,2,3\nCDAMP2,2,1.0e3,1,3,2,3\n"
+          "CMASS2,3,100.,2,3\nSPC1,1,3,1\nFREQ1,7,0.5,0.05,590\nROAD,4,B,,20.,GRID\n,1,L\nENDDATA\n");
+  const fs::path study = f.write(
+      "study.toml",
+      "[study]\nname = \"road\"\nbase = \"road.bdf\"\n[[parameter]]\nname = \"k\"\ncard = \"CELAS2\"\nid = 1\n"
+      "field = \"K\"\nvalues = [5.0e4, 2.0e5]\n[sampling]\nmethod = \"list\"\n[[response]]\nname = \"a_rms\"\n"
+      "type = \"road_rms\"\ngrid = 2\ncomponent = 3\n[[response]]\nname = \"a_w\"\ntype = \"road_weighted_rms\"\n"
+      "grid = 2\ncomponent = 3\n");
+  const Ran r = run(study, f.dir);
+  ASSERT_EQ(r.outcome.exit_code, cvm::app::kStudyOk) << r.log << r.progress;
+  ASSERT_EQ(r.outcome.table.rows.size(), 2u);
+  for (const auto& row : r.outcome.table.rows) {
+    ASSERT_TRUE(row.ok) << row.error;
+    const double k = row.parameters[0], c = 1.0e3, m = 100.0, v = 20.0;
+    double plain = 0.0, weighted = 0.0, f_prev = 0.0, s_prev = 0.0, sw_prev = 0.0;
+    for (int i = 0; i <= 590; ++i) {
+      const double hz = 0.5 + 0.05 * i, w = 2 * std::numbers::pi * hz;
+      const std::complex<double> z(k, w * c);
+      const double h = w * w * std::abs(z / (z - w * w * m));
+      const double s_out = h * h * 64e-6 * 0.01 * v / (hz * hz);
+      const double wk = cvm::studies::weighting_magnitude(cvm::studies::Weighting::Wk, hz);
+      if (i > 0) {
+        plain += 0.5 * (s_out + s_prev) * (hz - f_prev);
+        weighted += 0.5 * (wk * wk * s_out + sw_prev) * (hz - f_prev);
+      }
+      f_prev = hz, s_prev = s_out, sw_prev = wk * wk * s_out;
+    }
+    EXPECT_NEAR(row.responses[0], std::sqrt(plain), 1e-8 * std::sqrt(plain)) << k;
+    EXPECT_NEAR(row.responses[1], std::sqrt(weighted), 1e-8 * std::sqrt(weighted)) << k;
+  }
 }
 
 TEST(StudyOverride, NamedAndNumberedFieldsAndSpeed) {

@@ -2,6 +2,8 @@
 // `cvm vehicle build --analysis` accepts only the analyses it knows.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <string>
 
 #include "cvm/vehicle/analysis.hpp"
@@ -74,19 +76,24 @@ TEST_F(AnalysisErrors, RoadAnalysisDrivesEveryTyre) {
   EXPECT_NE(v.deck.find("SPEED = 80 KMH"), std::string::npos);
   const std::size_t road = v.deck.find("\nROAD");
   ASSERT_NE(road, std::string::npos);
-  const std::string card = v.deck.substr(road + 1, 160);
-  EXPECT_NE(card.find("INDEP"), std::string::npos) << card;
-  // Four tyres, two on each track.
-  int left = 0, right = 0;
-  for (std::size_t i = card.find('\n'); i != std::string::npos && i < card.size(); i = card.find('\n', i + 1)) {
-    const std::string line = card.substr(i + 1, card.find('\n', i + 1) - i - 1);
-    if (line.empty() || (line[0] != ' ' && line[0] != '+' && line[0] != '*')) break;
-    for (std::size_t f = 8; f + 8 <= line.size() + 8 && f < line.size(); f += 8) {
-      const std::string field = line.substr(f, 8);
-      if (field.find('L') != std::string::npos) ++left;
-      if (field.find('R') != std::string::npos) ++right;
-    }
+  // The card and its continuation lines (any field format), then its whitespace-separated fields.
+  std::string card = v.deck.substr(road + 1, v.deck.find('\n', road + 1) - road - 1);
+  for (std::size_t at = v.deck.find('\n', road + 1); at != std::string::npos;) {
+    const std::size_t end = v.deck.find('\n', at + 1);
+    const std::string line = v.deck.substr(at + 1, end - at - 1);
+    if (line.empty() || (line[0] != ' ' && line[0] != '+' && line[0] != '*' && line[0] != ',')) break;
+    card += "\n" + line;
+    at = end;
   }
+  std::istringstream fields(card);
+  int left = 0, right = 0;
+  bool indep = false;
+  for (std::string f; fields >> f;) {
+    left += f == "L";
+    right += f == "R";
+    indep = indep || f == "INDEP";
+  }
+  EXPECT_TRUE(indep) << card;
   EXPECT_EQ(left, 2) << card;
   EXPECT_EQ(right, 2) << card;
 }

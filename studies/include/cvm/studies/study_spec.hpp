@@ -46,7 +46,10 @@ struct Sampling {
   std::uint64_t seed = 1;   ///< LHS: the design is a function of the seed alone
 };
 
-enum class ResponseKind { FrfPeak, FrfRms, ModeFrequency, ModeDamping, MinDamping, StaticDeflection };
+/// RoadRms / RoadWeightedRms: the RMS (and ISO 2631-1 weighted RMS) of a random-response PSD of
+/// a RANDOM deck (ROAD or RANDPS; docs/random_response.md) over its frequency list.
+enum class ResponseKind { FrfPeak, FrfRms, ModeFrequency, ModeDamping, MinDamping, StaticDeflection, RoadRms,
+                          RoadWeightedRms };
 enum class FrfQuantity { Displacement, Velocity, Acceleration };
 
 struct Response {
