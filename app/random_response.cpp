@@ -90,34 +90,49 @@ std::vector<RandomCurve> random_response_curves(const bulk::Deck& deck, const Ra
     std::vector<Eigen::MatrixXcd> spectra;
     for (double fi : f) spectra.push_back(g.matrix(fi));
     const bulk::Subcase& sub = *request_subcase(cc, g);
-    for (const char* quantity : {"DISPLACEMENT", "VELOCITY", "ACCELERATION"}) {
-      const bulk::CaseCommand* c = cc.lookup(sub, quantity);
-      if (!c || c->value == "NONE") continue;
-      const int power = quantity[0] == 'D' ? 0 : quantity[0] == 'V' ? 1 : 2;
-      for (const se::PointDofs& p : first.dofs.points()) {
-        if (!request_selects(cc, *c, p.id)) continue;
-        const int n_comp = p.kind == se::PointKind::Grid ? std::min(p.count, 6) : 1;
-        for (int k = 0; k < n_comp; ++k) {
-          RandomCurve r{g.subcase, p.id, p.kind == se::PointKind::Grid ? k + 1 : 0, quantity, f, {}, 0.0, 0.0};
-          const Eigen::Index row = p.first + k;
-          for (std::size_t i = 0; i < f.size(); ++i) {
-            // H_j: the response of unit input j; velocity i w u, acceleration -w^2 u.
-            const C factor = std::pow(C(0.0, 2.0 * std::numbers::pi * f[i]), power);
-            Eigen::VectorXcd h(static_cast<Eigen::Index>(in.size()));
-            for (std::size_t j = 0; j < in.size(); ++j) h(static_cast<Eigen::Index>(j)) = factor * in[j]->u[i](row);
-            // S_out = sum_jk H_j S_jk conj(H_k) (PHYSICS.md (16) with cross-spectra).
-            r.psd.push_back((h.transpose() * spectra[i] * h.conjugate()).value().real());
+    // The curves of the points of one set (the residual's p-set, or a part's recovered points),
+    // H_j of input j at frequency i being response(j, i)(row).
+    const auto add_curves = [&](const se::DofMap& dofs, const auto& response) {
+      for (const char* quantity : {"DISPLACEMENT", "VELOCITY", "ACCELERATION"}) {
+        const bulk::CaseCommand* c = cc.lookup(sub, quantity);
+        if (!c || c->value == "NONE") continue;
+        const int power = quantity[0] == 'D' ? 0 : quantity[0] == 'V' ? 1 : 2;
+        for (const se::PointDofs& p : dofs.points()) {
+          if (!request_selects(cc, *c, p.id)) continue;
+          const int n_comp = p.kind == se::PointKind::Grid ? std::min(p.count, 6) : 1;
+          for (int k = 0; k < n_comp; ++k) {
+            RandomCurve r{g.subcase, p.id, p.kind == se::PointKind::Grid ? k + 1 : 0, quantity, f, {}, 0.0, 0.0};
+            const Eigen::Index row = p.first + k;
+            for (std::size_t i = 0; i < f.size(); ++i) {
+              // H_j: the response of unit input j; velocity i w u, acceleration -w^2 u.
+              const C factor = std::pow(C(0.0, 2.0 * std::numbers::pi * f[i]), power);
+              Eigen::VectorXcd h(static_cast<Eigen::Index>(in.size()));
+              for (std::size_t j = 0; j < in.size(); ++j) h(static_cast<Eigen::Index>(j)) = factor * response(j, i)(row);
+              // S_out = sum_jk H_j S_jk conj(H_k) (PHYSICS.md (16) with cross-spectra).
+              r.psd.push_back((h.transpose() * spectra[i] * h.conjugate()).value().real());
+            }
+            // A component no input reaches (held DOFs, other directions) is left out.
+            if (std::all_of(r.psd.begin(), r.psd.end(), [](double v) { return v == 0.0; })) continue;
+            const double m0 = trapezoid(f, r.psd);
+            std::vector<double> f2s(f.size());
+            for (std::size_t i = 0; i < f.size(); ++i) f2s[i] = f[i] * f[i] * r.psd[i];
+            r.rms = std::sqrt(std::max(m0, 0.0));
+            r.n0 = m0 > 0.0 ? std::sqrt(trapezoid(f, f2s) / m0) : 0.0;
+            curves.push_back(std::move(r));
           }
-          // A component no input reaches (held DOFs, other directions) is left out.
-          if (std::all_of(r.psd.begin(), r.psd.end(), [](double v) { return v == 0.0; })) continue;
-          const double m0 = trapezoid(f, r.psd);
-          std::vector<double> f2s(f.size());
-          for (std::size_t i = 0; i < f.size(); ++i) f2s[i] = f[i] * f[i] * r.psd[i];
-          r.rms = std::sqrt(std::max(m0, 0.0));
-          r.n0 = m0 > 0.0 ? std::sqrt(trapezoid(f, f2s) / m0) : 0.0;
-          curves.push_back(std::move(r));
         }
       }
+    };
+    add_curves(first.dofs, [&](std::size_t j, std::size_t i) -> const Eigen::VectorXcd& { return in[j]->u[i]; });
+    // Points recovered inside part superelements (the seat inside the cab): the same part of
+    // every input subcase.
+    for (const PartFrequencyResponse& part : first.parts) {
+      std::vector<const PartFrequencyResponse*> parts_in;
+      for (const FrequencyResponseSubcase* s : in)
+        for (const PartFrequencyResponse& q : s->parts)
+          if (q.seid == part.seid && q.dofs.size() == part.dofs.size() && q.u.size() == f.size()) parts_in.push_back(&q);
+      if (parts_in.size() != in.size()) continue;  // not recovered alike in every input
+      add_curves(part.dofs, [&](std::size_t j, std::size_t i) -> const Eigen::VectorXcd& { return parts_in[j]->u[i]; });
     }
   }
   return curves;

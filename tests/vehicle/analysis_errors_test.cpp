@@ -64,7 +64,7 @@ TEST_F(AnalysisErrors, RoadClassAndTracksAreChecked) {
             std::string::npos);
   EXPECT_NE(error_of("road_tracks = \"coherent\"\n", "road").find("analysis.road_tracks: must be \"same\""),
             std::string::npos);
-  EXPECT_NE(error_of("road_hz = [0.5, 0.2, 0.1]\n", "road").find("analysis.road_hz: needs [first, last, step]"),
+  EXPECT_NE(error_of("road_hz = [0.5, 30.0, 0.1]\n", "road").find("analysis.road_hz: needs [first, last, intervals]"),
             std::string::npos);
 }
 

@@ -20,7 +20,7 @@ constexpr int kWheelSet = 22;
 std::string solution_of(const std::string& name) {
   if (name == "modes") return "103";
   if (name == "complex" || name == "campbell") return "110";
-  if (name == "runout_direct") return "108";
+  if (name == "runout_direct" || name == "road") return "108";
   return "111";
 }
 
@@ -80,8 +80,9 @@ AnalysisSettings read_analysis(const Source& s, const std::string& name) {
     s.fail("road_tracks", "must be \"same\" (one profile under both tracks) or \"independent\"");
   const std::array<double, 3> road = s.vec3_or("road_hz", {a.road_min, a.road_max, a.road_step});
   a.road_min = road[0], a.road_max = road[1], a.road_step = road[2];
-  if (!(a.road_min > 0 && a.road_max > a.road_min && a.road_step > 0))
-    s.fail("road_hz", "needs [first, last, step] in Hz with 0 < first < last and step > 0");
+  if (!(a.road_min > 0 && a.road_max > a.road_min && a.road_step >= 1 && a.road_step == std::floor(a.road_step)))
+    s.fail("road_hz", "needs [first, last, intervals]: Hz with 0 < first < last and a whole number >= 1 of "
+                      "logarithmic intervals (FREQ2)");
   a.structural_damping = s.number_or("structural_damping", a.structural_damping);
   if (a.structural_damping < 0) s.fail("structural_damping", "must be >= 0");
   a.modal_damping = s.number_or("modal_damping", a.modal_damping);
@@ -94,7 +95,10 @@ AnalysisDeck analysis_deck(const AnalysisSettings& a, const std::string& title, 
   AnalysisDeck out;
   const bool modes = a.name == "modes", dynamic = !modes;
   const bool frf = a.name == "runout" || a.name == "runout_direct" || a.name == "runout_speed";
-  const bool modal = dynamic && a.name != "runout_direct";
+  // The road analysis is direct: its ROAD inputs enforce the tyres' road grids (SPCD, RLOAD1 TYPE
+  // DISP), which SOL 108 solves and SOL 111 does not.
+  const bool direct = a.name == "runout_direct" || a.name == "road";
+  const bool modal = dynamic && !direct;
   std::string& s = out.case_control;
   s = fmt::format("SOL {}\nCEND\nTITLE = {}\nSUBTITLE = {}\nECHO = NONE\nSPC = 1\n", solution_of(a.name),
                   title.substr(0, 64), subtitle_of(a));
@@ -149,7 +153,7 @@ AnalysisDeck analysis_deck(const AnalysisSettings& a, const std::string& title, 
   // Damping of the structure: viscous modal damping (SDAMPING, TABDMP1 CRIT) in the modal
   // solutions, so complex roots stay in conjugate pairs; PARAM,G in the direct FRF only (K (1 + i G)
   // in a complex eigen solution damps one root of each pair and undamps its mirror).
-  if (a.name == "runout_direct" && a.structural_damping > 0) append_card(b, "PARAM", {"G", a.structural_damping});
+  if (direct && a.structural_damping > 0) append_card(b, "PARAM", {"G", a.structural_damping});
   if (modal && a.modal_damping > 0)
     append_card(b, "TABDMP1", {kDamping, "CRIT", Field(), Field(), Field(), Field(), Field(), Field(), 0.0,
                                a.modal_damping, 1000.0, a.modal_damping, "ENDT"});
@@ -167,8 +171,9 @@ AnalysisDeck analysis_deck(const AnalysisSettings& a, const std::string& title, 
     append_card(b, "FREQ1", {kFrequencies, a.frf_min, a.frf_step, n});
   }
   if (road) {
-    const int n = static_cast<int>(std::lround((a.road_max - a.road_min) / a.road_step));
-    append_card(b, "FREQ1", {kFrequencies, a.road_min, a.road_step, n});
+    // Logarithmic spacing (FREQ2): a constant fraction of the frequency, so the lightly damped
+    // 1 Hz cab modes get as many points per half-power band as the 10 Hz axle modes.
+    append_card(b, "FREQ2", {kFrequencies, a.road_min, a.road_max, static_cast<int>(a.road_step)});
     // ROAD SID CLASS TABLE V KIND LR TCOH, then (TYRE id, track) pairs; V blank: the SPEED.
     std::vector<Field> fields{kRoad, a.road_class, Field(), Field(), "TYRE", a.road_tracks == "same" ? "SAME" : "INDEP",
                               Field(), Field()};

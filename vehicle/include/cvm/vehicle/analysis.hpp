@@ -15,7 +15,7 @@ namespace cvm::vehicle {
 /// over the speed range (SPEED(LIST), VSPEED1). runout: SOL 111 frequency response to the run-out
 /// of one wheel at `speed_kmh`; runout_direct: the same by SOL 108 (PARAM,G instead of modal
 /// damping). runout_speed: SOL 111 speed-consistent run-out response over the speed range
-/// (f = n V / (2 pi R_e), PHYSICS.md (15)). road: SOL 111 random response to an ISO 8608 road
+/// (f = n V / (2 pi R_e), PHYSICS.md (15)). road: SOL 108 random response (PARAM,G) to an ISO 8608 road
 /// under every tyre at `speed_kmh` (ROAD card, RANDOM; PHYSICS.md (16)): seat acceleration PSD,
 /// RMS and ISO 2631-1 weighted RMS.
 const std::vector<std::string>& analysis_names();
@@ -35,7 +35,7 @@ struct AnalysisSettings {
   double modal_damping = 0.02;       ///< fraction of critical of every mode in the modal solutions
   std::string road_class = "B";      ///< ISO 8608 class of the road analysis
   std::string road_tracks = "independent";  ///< left/right tracks: same or independent
-  double road_min = 0.5, road_max = 30.0, road_step = 0.1;  ///< road analysis frequencies (Hz)
+  double road_min = 0.5, road_max = 30.0, road_step = 150;  ///< road analysis: FREQ2 first, last (Hz), log intervals
 };
 AnalysisSettings read_analysis(const Source& analysis, const std::string& name);
 
