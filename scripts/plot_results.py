@@ -319,8 +319,10 @@ def parse(argv):
     sub = p.add_subparsers(dest="kind", required=True)
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("-o", "--out", required=True, help="PNG file to write")
-    common.add_argument("--band", nargs=2, type=float, default=[6.0, 9.0], metavar=("LO", "HI"),
-                        help="shaded excitation band in Hz (default 6 9)")
+    # No argparse default: parent-parser actions are shared by every subcommand, so a per-command
+    # set_defaults would change the others' band too. parse() fills it per command below.
+    common.add_argument("--band", nargs=2, type=float, default=None, metavar=("LO", "HI"),
+                        help="shaded band in Hz (default 6 9, the run-out band; psd and profile 0.5 30)")
     common.add_argument("--title")
     common.add_argument("--dpi", type=int, default=120)
     common.add_argument("--order", type=float, default=1.0, help="wheel order n (default 1: run-out)")
@@ -359,15 +361,15 @@ def parse(argv):
     psd.add_argument("--scale", type=float, default=1.0, help="factor on the PSD values")
     psd.add_argument("--unit", default="(m/s^2)^2/Hz", help="PSD unit on the axis")
     psd.add_argument("--rms-unit", default="m/s^2", help="unit of the RMS in the legend")
-    psd.set_defaults(band=[0.5, 30.0])
     prof = sub.add_parser("profile", parents=[common], help="road profile and its PSD check")
     prof.add_argument("csv", help="road_profile.csv of cvm road synth")
     prof.add_argument("--check", help="road_psd_check.csv (default: next to the profile)")
     prof.add_argument("--x-range", nargs=2, type=float, default=[0.0, 200.0], metavar=("X0", "X1"),
                       help="distance window of the profile panel in m (default 0 200)")
     prof.add_argument("--spatial", action="store_true", help="PSD panel in spatial frequency even with a speed")
-    prof.set_defaults(band=[0.5, 30.0])
     a = p.parse_args(argv)
+    if a.band is None:
+        a.band = [0.5, 30.0] if a.kind in ("psd", "profile") else [6.0, 9.0]
     if a.kind == "frf" and (a.csv is None) == (a.speed_csv is None):
         p.error("frf: give either a frequency CSV or --speed-csv")
     if a.rolling_radius is not None and a.rolling_radius <= 0:

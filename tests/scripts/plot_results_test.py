@@ -170,5 +170,17 @@ if CVM:  # the chain of modal_vs_direct_3dof.md, solved by cvm, point 3 (scalar 
     check(r.returncode == 0, f"cvm road synth: exit {r.returncode} {r.stderr.strip()[:300]}")
     check_png("road.png", run("profile", os.path.join(road, "road_profile.csv"), "-o", os.path.join(WORK, "road.png")))
 
+# Each subcommand keeps its own default band (6-9 Hz run-out for frf/campbell/roots, 0.5-30 Hz for
+# psd/profile): argparse shares parent-parser actions, so a per-command default once leaked into all.
+sys.path.insert(0, os.path.join(SOURCE, "scripts"))
+import plot_results  # noqa: E402
+
+for argv, band in ((["frf", "x.csv", "--point", "1", "-o", "x.png"], [6.0, 9.0]),
+                   (["campbell", "x.csv", "-o", "x.png"], [6.0, 9.0]),
+                   (["psd", "x.csv", "--point", "1", "-o", "x.png"], [0.5, 30.0]),
+                   (["frf", "x.csv", "--point", "1", "--band", "4", "7", "-o", "x.png"], [4.0, 7.0])):
+    got = plot_results.parse(argv).band
+    check(list(got) == band, f"default band of {argv[0]}: {got} == {band}")
+
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
